@@ -607,29 +607,110 @@ def road_ribbon(
     return vertices, faces
 
 
+LANE_LINE_WIDTH_M = 0.06
+LANE_LINE_LIFT_M = 0.005
+"""Lane lines float this far over the road surface, so the surface never hides them [m]."""
+EDGE_LINE_Y_M = ROAD_CENTRE_Y_M - 0.5 * ROAD_WIDTH_M + 0.12
+CENTRE_LINE_Y_M = ROAD_CENTRE_Y_M + 0.6
+DASH_LENGTH_M = 1.5
+"""Dashes and gaps of the centre line [m]."""
+POST_SPACING_M = 5.0
+"""Distance posts beside the road, so its motion reads even on flat road [m]."""
+POST_WIDTH_M = 0.05
+POST_HEIGHT_M = 0.45
+POST_Y_M = ROAD_CENTRE_Y_M - 0.5 * ROAD_WIDTH_M - 0.05
+
+
+def road_marks(
+    distance_m: FloatArray, elevation_m: FloatArray, *, motion_scale: float = 1.0
+) -> tuple[NDArray[np.float32], NDArray[np.uint32]]:
+    """One triangle mesh of the road's white marks: edge line, dashed centre line, posts.
+
+    The lines are narrow ribbons (:func:`road_ribbon`) lifted LANE_LINE_LIFT_M over the
+    surface; the centre line keeps the intervals whose start lies in an even DASH_LENGTH_M
+    stretch. Each post is a vertical quad (draw it double-sided) standing on the profile at
+    every multiple of POST_SPACING_M. One mesh, so the browser draws all marks in one call.
+    """
+    d = np.asarray(distance_m, dtype=np.float64)
+    z_drawn = motion_scale * np.asarray(elevation_m, dtype=np.float64)
+    parts: list[tuple[NDArray[np.float32], NDArray[np.uint32]]] = []
+    dash = (np.floor(d[:-1] / DASH_LENGTH_M) % 2 == 0).astype(bool)
+    for y, keep in ((EDGE_LINE_Y_M, None), (CENTRE_LINE_Y_M, dash)):
+        v, f = road_ribbon(d, z_drawn + LANE_LINE_LIFT_M, width_m=LANE_LINE_WIDTH_M, centre_y_m=y)
+        if keep is not None:  # the two faces of interval i are rows i and n - 1 + i
+            f = f[np.concatenate([keep, keep])]
+        parts.append((v, f))
+    posts = np.arange(math.ceil(d[0] / POST_SPACING_M) * POST_SPACING_M, d[-1], POST_SPACING_M)
+    if len(posts):
+        base = np.interp(posts, d, z_drawn)
+        v = np.empty((4 * len(posts), 3), dtype=np.float32)
+        v[:, 1] = POST_Y_M
+        for corner, (dx, dz) in enumerate(((-0.5, 0.0), (0.5, 0.0), (0.5, 1.0), (-0.5, 1.0))):
+            v[corner::4, 0] = posts + dx * POST_WIDTH_M
+            v[corner::4, 2] = base + dz * POST_HEIGHT_M
+        q = 4 * np.arange(len(posts), dtype=np.uint32)[:, None]
+        f = np.concatenate([q + np.array([0, 1, 2]), q + np.array([0, 2, 3])]).astype(np.uint32)
+        parts.append((v, f))
+    vertices = np.concatenate([v for v, _ in parts]).astype(np.float32)
+    offsets = np.cumsum([0] + [len(v) for v, _ in parts[:-1]])
+    faces = np.concatenate([f + np.uint32(o) for (_, f), o in zip(parts, offsets, strict=True)])
+    return vertices, faces.astype(np.uint32)
+
+
 COIL_TURNS = 6
 """Turns of the drawn coil spring."""
 COIL_END_M = 0.02
 """Gap between a strut mount and the first or last turn of the coil [m]."""
 
 
-def coil_turn_segments(
-    pitch_m: float, radius_m: float = 0.085, points_per_turn: int = 20
-) -> NDArray[np.float32]:
-    """Line segments of one helical turn of a coil, from z = 0 up to z = pitch, shape (N, 2, 3).
+def coil_turn_tube(
+    pitch_m: float,
+    radius_m: float = 0.085,
+    wire_radius_m: float = 0.011,
+    points_per_turn: int = 20,
+    sides: int = 6,
+) -> tuple[NDArray[np.float32], NDArray[np.uint32]]:
+    """Triangle mesh of one helical turn of the coil's wire, from z = 0 up to z = pitch.
 
-    The spring is drawn as COIL_TURNS such turns placed along the strut (see
-    :func:`coil_turn_bases_m`). Only their positions change from frame to frame, which costs
-    the browser far less than re-sending the coil's geometry or scale.
+    Returns (vertices (N, 3), faces (M, 3)), wound so that every face normal points out of the
+    wire. The wire's centre line is the helix (R cos 2πu, R sin 2πu, pitch·u), u ∈ [0, 1];
+    each ring of ``sides`` vertices lies at ``wire_radius_m`` from it, in the plane spanned by
+    the helix's principal normal (towards the axis) and binormal.
+
+    The spring is drawn as COIL_TURNS such turns, one batched mesh per strut (see
+    :func:`coil_turn_bases_m`): only the turns' positions change from frame to frame, and the
+    browser draws all of a strut's turns in one call. A mesh, not screen-space lines: under
+    software WebGL each fat line costs about four times a mesh's draw.
     """
-    if not (pitch_m > 0.0 and radius_m > 0.0):
-        raise ValueError("pitch_m and radius_m must be > 0")
+    if not (pitch_m > 0.0 and radius_m > 0.0 and 0.0 < wire_radius_m < radius_m):
+        raise ValueError("pitch_m and radius_m must be > 0, 0 < wire_radius_m < radius_m")
+    if points_per_turn < 3 or sides < 3:
+        raise ValueError("points_per_turn and sides must be >= 3")
     u = np.linspace(0.0, 1.0, points_per_turn + 1)
-    angle = 2.0 * math.pi * u
-    pts = np.stack(
-        [radius_m * np.cos(angle), radius_m * np.sin(angle), pitch_m * u], axis=1
-    ).astype(np.float32)
-    return np.stack([pts[:-1], pts[1:]], axis=1)
+    a = 2.0 * math.pi * u
+    centre = np.stack([radius_m * np.cos(a), radius_m * np.sin(a), pitch_m * u], axis=1)
+    tangent = np.stack(
+        [-radius_m * np.sin(a), radius_m * np.cos(a), np.full_like(a, pitch_m / (2.0 * math.pi))],
+        axis=1,
+    )
+    tangent /= np.linalg.norm(tangent, axis=1, keepdims=True)
+    normal = np.stack([-np.cos(a), -np.sin(a), np.zeros_like(a)], axis=1)  # towards the axis
+    binormal = np.cross(tangent, normal)
+    phi = 2.0 * math.pi * np.arange(sides) / sides
+    offsets = (
+        np.cos(phi)[None, :, None] * normal[:, None, :]
+        + np.sin(phi)[None, :, None] * binormal[:, None, :]
+    )
+    vertices = (centre[:, None, :] + wire_radius_m * offsets).reshape(-1, 3)
+    ring = np.arange(points_per_turn, dtype=np.uint32)[:, None] * sides
+    k = np.arange(sides, dtype=np.uint32)[None, :]
+    k1 = (k + 1) % sides
+    v00, v01 = ring + k, ring + k1  # ring j
+    v10, v11 = ring + sides + k, ring + sides + k1  # ring j + 1
+    faces = np.concatenate(
+        [np.stack([v00, v11, v10], -1).reshape(-1, 3), np.stack([v00, v01, v11], -1).reshape(-1, 3)]
+    )
+    return vertices.astype(np.float32), faces.astype(np.uint32)
 
 
 def coil_turn_bases_m(

@@ -53,6 +53,13 @@ def sky_gradient(height: int = 64) -> NDArray[np.uint8]:
     return np.repeat(rows[:, None, :], 4, axis=1).astype(np.uint8)
 
 
+def _coil_positions(bases_m: geo.FloatArray) -> NDArray[np.float32]:
+    """Instance positions of a strut's coil turns: each turn starts at its base, on the axis."""
+    positions = np.zeros((len(bases_m), 3), dtype=np.float32)
+    positions[:, 2] = bases_m
+    return positions
+
+
 class CarScene:
     """Scene nodes of the car and the road for one client, and their per-frame update."""
 
@@ -253,16 +260,21 @@ class CarScene:
         )
         length = (static.front_strut if axle == "front" else static.rear_strut).length_m
         pitch = (length - 2.0 * geo.COIL_END_M) / geo.COIL_TURNS
-        coil = geo.coil_turn_segments(pitch)
-        for i, z in enumerate(geo.coil_turn_bases_m(length)):
-            n[f"{axle}_coil{i}"] = s.add_line_segments(
-                f"/car/{axle}_strut/coil{i}",
-                coil,
-                SPRING_COLOR,
-                thickness=4.0,
-                thickness_units="screen",
-                position=(0.0, 0.0, float(z)),
-            )
+        turn_v, turn_f = geo.coil_turn_tube(pitch)
+        bases = geo.coil_turn_bases_m(length)
+        n[f"{axle}_coil"] = s.add_batched_meshes_simple(
+            f"/car/{axle}_strut/coil",
+            turn_v,
+            turn_f,
+            batched_wxyzs=np.tile(
+                np.array([1.0, 0.0, 0.0, 0.0], dtype=np.float32), (len(bases), 1)
+            ),
+            batched_positions=_coil_positions(bases),
+            batched_colors=SPRING_COLOR,
+            lod="off",
+            cast_shadow=False,
+            receive_shadow=False,
+        )
         n[f"{axle}_damper"] = s.add_cylinder(
             f"/car/{axle}_strut/damper",
             radius=0.032,
@@ -310,24 +322,7 @@ class CarScene:
         side_f = np.concatenate(
             [np.stack([2 * i, 2 * i + 2, 2 * i + 3], 1), np.stack([2 * i, 2 * i + 3, 2 * i + 1], 1)]
         ).astype(np.uint32)
-        # Lane lines: a solid edge line and a dashed centre line, lifted 5 mm over the surface.
-        lines = []
-        dash = (np.floor(d / 1.5) % 2 == 0)[:-1]
-        zl = motion_scale * z + 0.005
-        for y, mask in (
-            (y_near + 0.12, np.ones(n - 1, dtype=bool)),
-            (geo.ROAD_CENTRE_Y_M + 0.6, dash),
-        ):
-            a = np.stack([d[:-1], np.full(n - 1, y), zl[:-1]], 1)[mask]
-            b = np.stack([d[1:], np.full(n - 1, y), zl[1:]], 1)[mask]
-            lines.append(np.stack([a, b], 1))
-        segments = np.concatenate(lines).astype(np.float32)
-        # Distance posts every 5 m, so the motion of the road reads even on flat road.
-        posts = np.arange(math.ceil(d[0] / 5.0) * 5.0, d[-1], 5.0)
-        post_pts = []
-        for x in posts:
-            base = float(np.interp(x, d, motion_scale * z))
-            post_pts.append([[x, y_near - 0.05, base], [x, y_near - 0.05, base + 0.45]])
+        marks_v, marks_f = geo.road_marks(d, z, motion_scale=motion_scale)
         s = self._scene
         with self._lock:
             s.add_mesh_simple(
@@ -350,17 +345,16 @@ class CarScene:
                 cast_shadow=False,
                 receive_shadow=False,
             )
-            s.add_line_segments(
-                "/road/lines", segments, LINE_COLOR, thickness=0.06, thickness_units="world"
+            s.add_mesh_simple(
+                "/road/marks",
+                marks_v,
+                marks_f,
+                color=LINE_COLOR,
+                side="double",
+                flat_shading=True,
+                cast_shadow=False,
+                receive_shadow=False,
             )
-            if post_pts:
-                s.add_line_segments(
-                    "/road/posts",
-                    np.asarray(post_pts, dtype=np.float32),
-                    (230, 230, 230),
-                    thickness=0.05,
-                    thickness_units="world",
-                )
 
     # --- per frame ---------------------------------------------------------------------------
 
@@ -377,8 +371,10 @@ class CarScene:
             n[f"{axle}_wheel"].wxyz = wheel.wxyz
             n[f"{axle}_strut"].position = strut.pose.position
             n[f"{axle}_strut"].wxyz = strut.pose.wxyz
-            for i, z in enumerate(geo.coil_turn_bases_m(strut.length_m)):
-                n[f"{axle}_coil{i}"].position = (0.0, 0.0, float(z))
+            coil = n[f"{axle}_coil"]
+            positions = _coil_positions(geo.coil_turn_bases_m(strut.length_m))
+            if not np.allclose(positions, coil.batched_positions):
+                coil.batched_positions = positions
             n[f"{axle}_rod"].position = (0.0, 0.0, strut.length_m - 0.18)
         n["road"].position = (t.road_offset_x_m, 0.0, 0.0)
         lift = (t.front_lift_off, t.rear_lift_off)

@@ -140,7 +140,7 @@ def test_scene_holds_the_car(page: Any) -> None:
         "/car/body/shell",
         "/car/front_wheel/tire",
         "/car/rear_wheel/tire",
-        "/car/front_strut/coil0",
+        "/car/front_strut/coil",
         "/car/rear_strut/damper",
         "/car/body/centre0",
         "/car/body/centre1",

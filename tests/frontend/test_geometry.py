@@ -300,13 +300,97 @@ def test_resample_profile_extends_flat() -> None:
     np.testing.assert_allclose(z, [0.0, 0.0, 0.0, 0.1, 0.2, 0.2, 0.2])
 
 
-def test_coil_turn_is_one_helix_of_the_pitch() -> None:
-    seg = geo.coil_turn_segments(0.07, radius_m=0.1)
-    assert seg.shape[1:] == (2, 3)
-    np.testing.assert_allclose(seg[0, 0], (0.1, 0.0, 0.0), atol=1e-7)
-    np.testing.assert_allclose(seg[-1, 1], (0.1, 0.0, 0.07), atol=1e-7)
-    np.testing.assert_allclose(np.hypot(seg[:, 0, 0], seg[:, 0, 1]), 0.1, rtol=1e-6)
-    np.testing.assert_allclose(seg[1:, 0], seg[:-1, 1])  # consecutive segments connect
+def _face_normals(v: np.ndarray, f: np.ndarray) -> np.ndarray:
+    a, b, c = v[f[:, 0]].astype(float), v[f[:, 1]].astype(float), v[f[:, 2]].astype(float)
+    return np.cross(b - a, c - a)
+
+
+def test_coil_turn_tube_wraps_one_helix_of_the_pitch() -> None:
+    # Reference: the helix (R cos 2πu, R sin 2πu, p·u), u ∈ [0, 1], in closed form.
+    radius, wire, pitch, points, sides = 0.1, 0.01, 0.07, 20, 6
+    v, f = geo.coil_turn_tube(pitch, radius, wire, points, sides)
+    assert v.shape == ((points + 1) * sides, 3) and f.shape == (2 * points * sides, 3)
+    assert f.min() == 0 and f.max() == len(v) - 1
+    u = np.repeat(np.linspace(0.0, 1.0, points + 1), sides)
+    centre = np.stack(
+        [radius * np.cos(2 * np.pi * u), radius * np.sin(2 * np.pi * u), pitch * u], axis=1
+    )
+    np.testing.assert_allclose(np.linalg.norm(v - centre, axis=1), wire, rtol=1e-5)
+    # Each ring lies across the wire: perpendicular to the helix's tangent.
+    tangent = np.stack(
+        [
+            -np.sin(2 * np.pi * u),
+            np.cos(2 * np.pi * u),
+            np.full_like(u, pitch / (2 * np.pi * radius)),
+        ],
+        axis=1,
+    )
+    np.testing.assert_allclose(np.sum((v - centre) * tangent, axis=1), 0.0, atol=1e-7)
+    # The tube starts at (R, 0, 0) and ends one pitch higher.
+    np.testing.assert_allclose(v[:sides].mean(axis=0), (radius, 0.0, 0.0), atol=1e-6)
+    np.testing.assert_allclose(v[-sides:].mean(axis=0), (radius, 0.0, pitch), atol=1e-6)
+
+
+def test_coil_turn_tube_faces_point_out_of_the_wire() -> None:
+    pitch, sides = 0.07, 6
+    v, f = geo.coil_turn_tube(pitch, sides=sides)
+    ring = f[:, 0] // sides  # the ring j of each face's first vertex; the face spans j..j+1
+    centres = np.stack(
+        [v[j * sides : (j + 1) * sides].mean(axis=0) for j in range(len(v) // sides)]
+    )
+    axis_point = 0.5 * (centres[ring] + centres[ring + 1])
+    outward = v[f].mean(axis=1) - axis_point
+    assert np.all(np.sum(_face_normals(v, f) * outward, axis=1) > 0.0)
+
+
+def test_coil_turn_tube_refuses_bad_sizes() -> None:
+    for args in ((0.0,), (0.07, 0.0), (0.07, 0.05, 0.06), (0.07, 0.08, 0.01, 2)):
+        with pytest.raises(ValueError):
+            geo.coil_turn_tube(*args)
+
+
+def test_road_marks_on_a_flat_road() -> None:
+    d = np.round(np.arange(0.0, 20.0 + 1e-9, 0.05), 10)
+    z = np.zeros_like(d)
+    v, f = geo.road_marks(d, z)
+    n = len(d)
+    dash_intervals = int(np.sum(np.floor(d[:-1] / geo.DASH_LENGTH_M) % 2 == 0))
+    posts = [0.0, 5.0, 10.0, 15.0]  # every 5 m from the start, short of the end
+    assert len(f) == 2 * (n - 1) + 2 * dash_intervals + 2 * len(posts)
+    assert f.min() >= 0 and f.max() < len(v)
+    used = np.unique(f)
+    line_v = v[used[used < 4 * n]]
+    np.testing.assert_allclose(line_v[:, 2], geo.LANE_LINE_LIFT_M, atol=1e-7)
+    edge = np.abs(line_v[:, 1] - geo.EDGE_LINE_Y_M) <= 0.5 * geo.LANE_LINE_WIDTH_M + 1e-6
+    centre = np.abs(line_v[:, 1] - geo.CENTRE_LINE_Y_M) <= 0.5 * geo.LANE_LINE_WIDTH_M + 1e-6
+    assert np.all(edge | centre)
+    # The lines face up; the centre line has a gap in (1.5, 3) m.
+    line_faces = f[: 2 * (n - 1) + 2 * dash_intervals]
+    assert np.all(_face_normals(v, line_faces)[:, 2] > 0.0)
+    centre_faces = line_faces[2 * (n - 1) :]
+    x = v[centre_faces].mean(axis=1)[:, 0]
+    assert not np.any((x > 1.5 + 0.05) & (x < 3.0 - 0.05))
+    assert np.any((x > 0.0) & (x < 1.5)) and np.any((x > 3.0) & (x < 4.5))
+    post_v = v[4 * n :]
+    np.testing.assert_allclose(post_v[:, 1], geo.POST_Y_M)
+    np.testing.assert_allclose(
+        np.unique(np.round(post_v[:, 0], 6)),
+        sorted({round(p + s * 0.5 * geo.POST_WIDTH_M, 6) for p in posts for s in (-1, 1)}),
+    )
+    np.testing.assert_allclose(np.unique(np.round(post_v[:, 2], 6)), [0.0, geo.POST_HEIGHT_M])
+
+
+def test_road_marks_follow_the_drawn_profile() -> None:
+    # A 10 cm ramp drawn ×3: the lines ride 5 mm over 3·z, a post stands on 3·z(5 m).
+    d = np.linspace(0.0, 10.0, 201)
+    z = 0.01 * d
+    v, _ = geo.road_marks(d, z, motion_scale=3.0)
+    n = len(d)
+    np.testing.assert_allclose(v[: 2 * n : 2, 2], 3.0 * z + geo.LANE_LINE_LIFT_M, rtol=1e-6)
+    post_v = v[4 * n :]
+    assert len(post_v) == 8  # posts at 0 and 5 m
+    np.testing.assert_allclose(post_v[4:, 2].min(), 3.0 * 0.05, rtol=1e-6)
+    np.testing.assert_allclose(post_v[4:, 2].max(), 3.0 * 0.05 + geo.POST_HEIGHT_M, rtol=1e-6)
 
 
 def test_coil_turns_share_the_strut() -> None:

@@ -80,6 +80,16 @@ FRAME_RATE_HZ = {"full": 30.0, "light": 10.0}
 """Animation frames sent per second per tab. Light mode is for software WebGL, which draws a
 few frames per second: sending more only queues scene updates in front of the readouts."""
 PLAYBACK_SPEEDS = {"1× (real time)": 1.0, "0.5×": 0.5, "0.25×": 0.25, "0.1×": 0.1}
+SCENE_HOLD_MAX_S = 0.3
+"""While a change's slider path computes, the animation sends no frame, at most this long from
+the first change of a drag [s].
+
+Under software WebGL a 3D frame costs the browser tens of milliseconds; a pose update queued
+in front of the readouts makes them wait for it (viser applies a batch that touches the scene
+at the next frame, and a GUI-only batch at once only when nothing is queued before it)."""
+SCENE_HOLD_AFTER_S = 0.04
+"""...and this long after the slider path's last answer was sent, so the browser draws the new
+readouts and curves before it draws the next animation frame [s]."""
 LIFT_OFF_HOLD_S = 0.7
 """A tire that left the ground stays red at least this long on screen [s]."""
 LOOP_PAUSE_S = 0.6
@@ -235,10 +245,18 @@ class Session:
         self._anim_time_s = 0.0
         self.last_update_ms: float | None = None
         self.updates_applied = 0
-        self._status: tuple[str, str, str, int | None] = ("connecting", "", "", None)
+        self._status: tuple[str, str, str, int | None, int | None] = (
+            "connecting",
+            "",
+            "",
+            None,
+            None,
+        )
         self._results: dict[str, Any] = {}
         self.iso_classes: list[Iso8608ClassOut] = []
         self._changed_at: float | None = None
+        self._scene_hold_until = 0.0
+        """perf_counter time until which the animation sends no frame (see SCENE_HOLD_MAX_S)."""
         self.latencies_ms: list[float] = []
         """Slider change → last answer drawn, per computed setup [ms] (for the benchmark)."""
 
@@ -647,6 +665,8 @@ class Session:
 
     def _change(self, **changes: Any) -> None:
         self._changed_at = time.perf_counter()
+        if self._changed_at >= self._scene_hold_until:  # a drag does not freeze the car for good
+            self._scene_hold_until = self._changed_at + SCENE_HOLD_MAX_S
         with self._lock:
             self.setup = st.replace(self.setup, **changes)
             setup = self.setup
@@ -733,13 +753,14 @@ class Session:
         self._update_road_widgets()
 
     def _excitation_known(self, setup: st.Setup) -> bool:
-        return self._results.get("sim_setup") == setup
+        sim_setup = self._results.get("sim_setup")
+        return isinstance(sim_setup, st.Setup) and st.same_excitation(sim_setup, setup)
 
     def _excitation_hz(self, setup: st.Setup) -> float | None:
         sim = self._results.get("sim")
-        if isinstance(sim, HalfCarSimulationResponse) and self._results.get("sim_setup") == setup:
+        if isinstance(sim, HalfCarSimulationResponse) and self._excitation_known(setup):
             return sim.excitation_frequency_hz
-        return None  # not known yet: the API's simulation of this setup carries it
+        return None  # not known yet: the API's simulation of this road and speed carries it
 
     def _on_study(self, event: viser.GuiEvent[Any]) -> None:
         if event.client is None:
@@ -847,12 +868,15 @@ class Session:
         detail: str = "",
         latency_ms: float | None = None,
         readouts_ms: float | None = None,
+        updates: int | None = None,
     ) -> None:
-        key = (kind, text, detail, None if latency_ms is None else round(latency_ms))
+        key = (kind, text, detail, None if latency_ms is None else round(latency_ms), updates)
         if self._status == key:
             return
         self._status = key
-        self.status_html.content = ro.status_html(kind, text, detail, latency_ms, readouts_ms)
+        self.status_html.content = ro.status_html(
+            kind, text, detail, latency_ms, readouts_ms, updates
+        )
 
     def _on_health(self, up: bool, message: str) -> None:
         if not self.alive:
@@ -935,10 +959,14 @@ class Session:
         got: dict[str, Any] = {}
         futures: dict[Future[Any], str] = {eq_future: "eq"}
         futures |= {ex.submit(fn): name for name, fn in jobs.items()}
-        errors, done_at = self._run_phase(futures, groups, setup, got, is_stale)
+        errors, done_at = self._run_phase(futures, groups, setup, got, is_stale, together=True)
         if is_stale() or not self.alive:
-            return
+            return  # the newer setup's computation releases the animation
+        self._scene_hold_until = min(
+            self._scene_hold_until, time.perf_counter() + SCENE_HOLD_AFTER_S
+        )
         if self._report_errors(errors):
+            self.client.flush()
             return
         self.valid_setup = setup
         changed_at = self._changed_at
@@ -950,7 +978,15 @@ class Session:
             self.latencies_ms.append(elapsed_ms)
         self.last_update_ms = elapsed_ms
         self.updates_applied += 1
-        self._set_status("ok", f"Connected to {self.app.api.base_url}", "", elapsed_ms, readouts_ms)
+        self._set_status(
+            "ok",
+            f"Connected to {self.app.api.base_url}",
+            "",
+            elapsed_ms,
+            readouts_ms,
+            self.updates_applied,
+        )
+        self.client.flush()  # the status goes out with the slider path's answers
 
         # Road & comfort, after the slider path above has been drawn: the random response,
         # the limits and the tire table, then (once the sliders rest) the slower search of
@@ -1015,8 +1051,15 @@ class Session:
         setup: st.Setup,
         got: dict[str, Any],
         is_stale: Callable[[], bool],
+        *,
+        together: bool = False,
     ) -> tuple[dict[str, ApiError], dict[str, float]]:
-        """Collect the answers into ``got`` and draw each group once it is complete.
+        """Collect the answers into ``got`` and draw the groups.
+
+        Each group is drawn (and sent) as soon as it is complete, or, with ``together``, all
+        complete groups at the end in one batch: the browser then draws them in one frame
+        instead of one frame each (under software WebGL a frame costs tens of milliseconds,
+        and a frame already begun makes the next answers wait for it). The caller flushes.
 
         Returns the errors by job (or group) name and when each group was drawn.
         """
@@ -1031,22 +1074,34 @@ class Session:
                 errors[name] = exc
             except Exception as exc:
                 errors[name] = ApiUnavailable(f"Unexpected error talking to the API: {exc!r}")
-            if is_stale() or not self.alive:
-                continue
-            for group, members in groups.items():
-                if group in applied or not all(m in got for m in members):
-                    continue
-                applied.add(group)
-                try:
-                    with self._lock:
-                        self._apply(group, setup, got)
-                        # Send the GUI part now, in its own batch: a GUI-only batch is applied
-                        # by the browser at once instead of waiting for the next 3D frame.
-                        self.client.flush()
-                    done_at[group] = time.perf_counter()
-                except Exception as exc:
-                    errors[group] = ApiUnavailable(f"Could not draw the answer: {exc!r}")
+            if not together and not is_stale() and self.alive:
+                self._apply_ready(groups, setup, got, applied, errors, done_at)
+                self.client.flush()
+        if together and not is_stale() and self.alive:
+            with self.client.atomic():
+                self._apply_ready(groups, setup, got, applied, errors, done_at)
         return errors, done_at
+
+    def _apply_ready(
+        self,
+        groups: dict[str, tuple[str, ...]],
+        setup: st.Setup,
+        got: dict[str, Any],
+        applied: set[str],
+        errors: dict[str, ApiError],
+        done_at: dict[str, float],
+    ) -> None:
+        """Draw every group whose answers are all in and that is not drawn yet."""
+        for group, members in groups.items():
+            if group in applied or not all(m in got for m in members):
+                continue
+            applied.add(group)
+            try:
+                with self._lock:
+                    self._apply(group, setup, got)
+                done_at[group] = time.perf_counter()
+            except Exception as exc:
+                errors[group] = ApiUnavailable(f"Could not draw the answer: {exc!r}")
 
     def _report_errors(self, errors: dict[str, ApiError]) -> bool:
         """Say the errors of a phase in the status banner; True if there were any."""
@@ -1331,13 +1386,14 @@ class Session:
                 sample = dataclasses.replace(
                     sample, front_lift_off=now < lift_until[0], rear_lift_off=now < lift_until[1]
                 )
-                transforms = geo.car_transforms(track.drawing, sample, self.motion_scale)
-                try:
-                    with self._lock, self.client.atomic():
-                        self.scene.apply(transforms)
-                except Exception:
-                    if not self.alive:
-                        return
+                if now >= self._scene_hold_until:  # else a change computes: keep the page free
+                    transforms = geo.car_transforms(track.drawing, sample, self.motion_scale)
+                    try:
+                        with self._lock, self.client.atomic():
+                            self.scene.apply(transforms)
+                    except Exception:
+                        if not self.alive:
+                            return
             next_frame += period
             delay = next_frame - time.perf_counter()
             if delay < -period:  # fell behind (slow machine): do not try to catch up

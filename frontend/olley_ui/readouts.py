@@ -157,11 +157,13 @@ def status_html(
     detail: str = "",
     latency_ms: float | None = None,
     readouts_ms: float | None = None,
+    updates: int | None = None,
 ) -> str:
     """The status banner: a calm line when all is well, a coloured box when it is not.
 
     ``latency_ms``: time from the last slider change to the last answer drawn, shown on the
-    calm line; ``readouts_ms``: to the readouts (kept in the page for the benchmark).
+    calm line; ``readouts_ms``: to the readouts, and ``updates``: how many setups have been
+    drawn (both kept in the page for the benchmark, which watches for the next one).
     """
     if kind == "ok":
         latency = (
@@ -171,9 +173,9 @@ def status_html(
         )
         if readouts_ms is not None:
             latency += f'<span id="olley-readouts-ms" hidden>{readouts_ms:.0f}</span>'
-
+        count = f' data-updates="{updates}"' if updates is not None else ""
         return (
-            f'<div id="olley-status" data-status="ok" style="{FONT}font-size:11.5px;'
+            f'<div id="olley-status" data-status="ok"{count} style="{FONT}font-size:11.5px;'
             'color:#166534;padding:2px 2px 4px">'
             '<span style="display:inline-block;width:8px;height:8px;border-radius:4px;'
             'background:#16a34a;margin-right:6px"></span>'

@@ -761,6 +761,16 @@ def simulation_request(setup: Setup, road: Mapping[str, Any] | None = None) -> d
     }
 
 
+def same_excitation(a: Setup, b: Setup) -> bool:
+    """True when two setups drive the same road at the same speed.
+
+    The road's excitation frequency (V/λ, or V/length of a bump) depends on nothing else, so
+    the API's figure for one setup holds for the other: a spring or a mass slider does not
+    make the dashboard forget it while the new setup computes.
+    """
+    return a.speed_m_s == b.speed_m_s and road_input(a) == road_input(b)
+
+
 def setup_from_half_car(
     half_car: Mapping[str, Any], roll_frequency_hz: float | None, base: Setup
 ) -> Setup:

@@ -207,3 +207,35 @@ def test_preset_fills_every_vehicle_field() -> None:
     assert s.roll_frequency_hz == 1.1
     assert s.speed_m_s == 20.0 and s.road_kind == "sine"  # road and speed stay
     assert st.setup_from_half_car(half_car, None, base).roll_frequency_hz == 0.0
+
+
+def test_same_excitation_holds_exactly_when_the_api_excites_the_same_frequency() -> None:
+    # Reference: the API's own excitation frequency (POST /half-car/simulate), in-process.
+    from fastapi.testclient import TestClient
+    from olley.api.main import create_app
+    from olley.api.config import Settings
+
+    base = st.replace(st.Setup(), road_kind="sine")
+    variants = {
+        "spring": st.replace(base, front_spring_rate_n_per_m=52_000.0),
+        "mass": st.replace(base, sprung_mass_kg=1250.0),
+        "speed": st.replace(base, speed_m_s=12.0),
+        "wavelength": st.replace(base, road_wavelength_m=5.0),
+        "kind": st.replace(base, road_kind="bump"),
+    }
+    with TestClient(create_app(Settings())) as client:
+
+        def excitation_hz(s: st.Setup) -> float | None:
+            body = {**st.simulation_request(s), "duration_s": 0.5}
+            answer = client.post("/api/v1/half-car/simulate", json=body)
+            assert answer.status_code == 200, answer.text
+            value = answer.json()["excitation_frequency_hz"]
+            return None if value is None else float(value)
+
+        reference = excitation_hz(base)
+        assert reference == pytest.approx(base.speed_m_s / base.road_wavelength_m)
+        for name, s in variants.items():
+            same = excitation_hz(s) == reference
+            assert st.same_excitation(base, s) is same, name
+    assert st.same_excitation(base, variants["spring"])
+    assert not st.same_excitation(base, variants["speed"])

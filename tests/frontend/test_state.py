@@ -212,8 +212,8 @@ def test_preset_fills_every_vehicle_field() -> None:
 def test_same_excitation_holds_exactly_when_the_api_excites_the_same_frequency() -> None:
     # Reference: the API's own excitation frequency (POST /half-car/simulate), in-process.
     from fastapi.testclient import TestClient
-    from olley.api.main import create_app
     from olley.api.config import Settings
+    from olley.api.main import create_app
 
     base = st.replace(st.Setup(), road_kind="sine")
     variants = {

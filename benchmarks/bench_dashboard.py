@@ -6,18 +6,28 @@ Run by hand (not a timed test)::
 
 It starts the API and the dashboard on free ports, opens the dashboard in headless Chromium
 (Debian's, software WebGL), and moves the front spring slider by keyboard, one step at a time
-to a value not seen before, letting go between steps as a person does. For each change it
-records:
+to a value not seen before, letting go between steps as a person does. Each change is timed
+in the page itself, from the key event's own time stamp (``KeyboardEvent.timeStamp``, so a
+key that waits behind a long frame counts that wait):
 
-- server: from the moment the dashboard receives the slider's new value to the moment the last
-  answer (readouts, every curve, the new animation) has been handed to viser for sending
-  (the ``updated in … ms`` figure of the status line), and to the readouts alone;
-- browser: from the key press in the page to the moment the new front body frequency is in
-  the page's DOM (includes the websocket both ways and the browser's frame loop, which under
-  software WebGL on a loaded machine dominates).
+- readouts: to the frame that draws the new front body frequency: a ``MutationObserver``
+  sees the DOM change, and the mark is taken once the main thread has rendered the frame
+  that contains it (that frame if the change came inside its animation-frame callbacks,
+  where viser applies batches that touch the scene, else the next one). The compositor
+  then puts that frame on screen, which JavaScript cannot time;
+- everything: the same for the status line of that setup, which the dashboard sends with
+  the slider path's last answer (readouts, every curve, the new animation);
+- server: the dashboard's own figures, from receiving the slider value to handing the
+  readouts (and the last answer) to viser.
 
-Then it drags: 20 key presses as fast as the browser takes them, and reports how long after
-the last press the readout shows the final value (latest wins, no queue of stale setups).
+Then the same change with the animation paused, and a drag: 20 key presses as fast as the
+browser takes them, timed from the last one to the frame with its final readout (latest
+wins, no queue of stale setups).
+
+The baselines, in the same browser and run and timed the same way, are a minimal viser app
+(one slider, one HTML readout) and the same app whose slider also moves a box in 3D: the
+ratios of the medians say what Olley adds to viser's own round trip, without and with the
+3D frame that every change of the dashboard needs (the car drives a new simulation).
 """
 
 from __future__ import annotations
@@ -27,6 +37,7 @@ import statistics
 import sys
 import time
 from pathlib import Path
+from typing import Any
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
@@ -39,17 +50,80 @@ from olley_ui.readouts import fmt_hz
 from tests.e2e import harness as h
 
 LABEL = "Spring k_s [kN/m]"
-
-
 BASELINE_LABEL = "Baseline slider"
 
+PAGE_TIMER = """
+(() => {
+  const bench = (window.__olleyBench = {key: null, marks: {}, want: {}, inFrame: false});
+  // Whether the page is in a frame's animation-frame phase: a DOM change made there (viser
+  // applies scene batches, and the GUI changes in them, inside its render loop) is drawn by
+  // that same frame; a change made in an ordinary task waits for the next frame.
+  const raf = window.requestAnimationFrame.bind(window);
+  window.requestAnimationFrame = (cb) => raf((t) => {
+    if (!bench.inFrame) {
+      bench.inFrame = true;
+      setTimeout(() => { bench.inFrame = false; }, 0);
+    }
+    cb(t);
+  });
+  document.addEventListener("keydown", (e) => {
+    bench.key = e.timeStamp;
+    bench.marks = {};
+  }, true);
+  const rendered = (mark) => { mark.frame = performance.now() - bench.key; };
+  const check = () => {
+    if (bench.key === null) return;
+    for (const [name, w] of Object.entries(bench.want)) {
+      if (bench.marks[name]) continue;
+      const node = document.querySelector(w.selector);
+      if (!node) continue;
+      const got = w.attribute ? node.getAttribute(w.attribute) : node.textContent;
+      const ok = w.above !== undefined ? Number(got) > w.above : got === w.text;
+      if (!ok) continue;
+      const mark = (bench.marks[name] = {dom: performance.now() - bench.key});
+      // The end of the main thread's rendering of the frame that draws the change (style,
+      // layout, paint and commit; the compositor then puts it on screen).
+      if (bench.inFrame) setTimeout(() => rendered(mark), 0);
+      else raf(() => setTimeout(() => rendered(mark), 0));
+    }
+  };
+  new MutationObserver(check).observe(document, {
+    subtree: true, childList: true, characterData: true, attributes: true,
+  });
+})();
+"""
 
-def _baseline_ms(browser: object, changes: int) -> list[float]:
-    """Key press to DOM update in a minimal viser app: one slider, one HTML readout, no scene.
 
-    The same browser and machine as the dashboard's figure, so the ratio of the two says what
-    Olley adds to viser's own round trip (websocket both ways, React, the page's frame loop).
-    """
+def _wait_marks(page: Any, want: dict[str, dict[str, Any]], timeout_ms: float = 30_000) -> None:
+    page.wait_for_function(
+        "(names) => names.every((n) => window.__olleyBench.marks[n]?.frame !== undefined)",
+        arg=list(want),
+        polling=10,
+        timeout=timeout_ms,
+    )
+
+
+def _press(page: Any, want: dict[str, dict[str, Any]], key: str = "ArrowRight") -> dict[str, float]:
+    """Press ``key`` on the focused slider; the frame times [ms] of each wanted change."""
+    page.evaluate("(w) => { window.__olleyBench.want = w; }", want)
+    page.keyboard.press(key)
+    _wait_marks(page, want)
+    marks = page.evaluate("() => window.__olleyBench.marks")
+    return {name: float(marks[name]["frame"]) for name in want}
+
+
+def _new_page(browser: Any, url: str, ready_selector: str) -> Any:
+    context = browser.new_context(viewport=h.VIEWPORT)
+    context.add_init_script(PAGE_TIMER)
+    page = context.new_page()
+    page.goto(url)
+    page.wait_for_selector(ready_selector, timeout=60_000)
+    return page
+
+
+def _baseline_ms(browser: Any, changes: int, *, scene: bool = False) -> list[float]:
+    """Key to frame in a minimal viser app: one slider and one HTML readout, and with
+    ``scene`` one box that the slider moves (so each change also needs a 3D frame)."""
     import viser
 
     server = viser.ViserServer(host="127.0.0.1", port=h.free_port(), verbose=False)
@@ -61,26 +135,24 @@ def _baseline_ms(browser: object, changes: int) -> list[float]:
                 BASELINE_LABEL, min=0.0, max=1000.0, step=1.0, initial_value=0.0
             )
             readout = client.gui.add_html('<span id="baseline-value">0</span>')
+            box = client.scene.add_box("/box", dimensions=(1.0, 1.0, 1.0)) if scene else None
 
             @slider.on_update
             def _(_: object) -> None:
-                readout.content = f'<span id="baseline-value">{slider.value:g}</span>'
+                with client.atomic():
+                    readout.content = f'<span id="baseline-value">{slider.value:g}</span>'
+                    if box is not None:
+                        box.position = (0.0, 0.0, 0.002 * slider.value)
 
-        page = browser.new_page(viewport=h.VIEWPORT)  # type: ignore[attr-defined]
-        page.goto(f"http://127.0.0.1:{server.get_port()}")
-        page.wait_for_selector("#baseline-value", timeout=60_000)
+        page = _new_page(browser, f"http://127.0.0.1:{server.get_port()}", "#baseline-value")
+        time.sleep(1.0)
+        h.slider_row(page, BASELINE_LABEL).locator("[role=slider]").focus()
         times: list[float] = []
         for i in range(1, changes + 1):
-            t0 = time.perf_counter()
-            h.press_slider(page, BASELINE_LABEL)
-            page.wait_for_function(
-                "(e) => document.querySelector('#baseline-value')?.textContent === e",
-                arg=str(i),
-                timeout=30_000,
-            )
-            times.append(1000.0 * (time.perf_counter() - t0))
+            want = {"readout": {"selector": "#baseline-value", "text": str(i)}}
+            times.append(_press(page, want)["readout"])
             time.sleep(0.3)
-        page.close()
+        page.context.close()
         return times
     finally:
         server.stop()
@@ -92,6 +164,7 @@ def _p(values: list[float], q: float) -> float:
 
 
 def _expected(api_url: str, k_kn: float) -> str:
+    """The front body frequency the page must show for k_s = ``k_kn``, asked of the API."""
     setup = st.Setup(front_spring_rate_n_per_m=k_kn * 1000.0)
     r = httpx.post(f"{api_url}/api/v1/half-car/equivalents", json=st.half_car_vehicle(setup))
     quarter_car = HalfCarEquivalentsResponse.model_validate_json(r.content).front_quarter_car
@@ -99,6 +172,10 @@ def _expected(api_url: str, k_kn: float) -> str:
     return fmt_hz(
         QuarterCarModesResponse.model_validate_json(r.content).modes[0].natural_frequency_hz
     )
+
+
+def _updates(page: Any) -> int:
+    return int(page.get_attribute("#olley-status", "data-updates") or 0)
 
 
 def main() -> int:
@@ -112,86 +189,85 @@ def main() -> int:
 
     from playwright.sync_api import sync_playwright
 
+    readouts_ms: list[float] = []
+    everything_ms: list[float] = []
+    paused_ms: list[float] = []
+    server_ms: list[float] = []
+    server_readouts_ms: list[float] = []
     with h.olley_stack(render=args.render) as (api, ui), sync_playwright() as p:
         browser = h.launch_browser(p)
-        page = h.open_dashboard(browser, h.ui_url(ui))
+        page = _new_page(browser, h.ui_url(ui), "#olley-status[data-updates]")
         time.sleep(2.0)
-        server_ms: list[float] = []
-        readouts_ms: list[float] = []
-        browser_ms: list[float] = []
         k = h.slider_value(page, LABEL)
-        paused_ms: list[float] = []
+        thumb = h.slider_row(page, LABEL).locator("[role=slider]")
+        thumb.focus()
         for i in range(args.changes + args.paused_changes):
             if i == args.changes:
                 # Same run, animation paused: what the page's 3D frames cost the readouts.
                 page.get_by_role("tab", name="View").click()
                 page.get_by_label("Pause").check()
                 page.get_by_role("tab", name="Vehicle").click()
+                thumb.focus()
                 time.sleep(1.0)
             # Always a new value (never revisit one): the client's cache of API answers only
             # serves the requests that this slider does not change.
-            key = "ArrowRight"
             k = round(k + 0.5, 3)
-            expected = _expected(h.api_url(api), k)
-            before_latency = page.inner_text("#olley-status")
-            t0 = time.perf_counter()
-            h.press_slider(page, LABEL, key)
-            page.wait_for_function(
-                "(e) => { const n = document.querySelector('#olley-front-body-hz');"
-                " return n && n.textContent === e; }",
-                arg=expected,
-                timeout=30_000,
-            )
-            (browser_ms if i < args.changes else paused_ms).append(
-                1000.0 * (time.perf_counter() - t0)
-            )
-            if i >= args.changes:
-                time.sleep(0.6)
-                continue
-            # The server's own figure arrives with the last answer (the status line).
-            deadline = time.monotonic() + 10.0
-            while time.monotonic() < deadline:
-                status = page.inner_text("#olley-status")
-                if status != before_latency and page.locator("#olley-latency-ms").count():
-                    break
-                time.sleep(0.02)
-            server_ms.append(float(page.inner_text("#olley-latency-ms")))
-            readouts_ms.append(float(page.locator("#olley-readouts-ms").text_content() or "nan"))
+            want = {
+                "readouts": {
+                    "selector": "#olley-front-body-hz",
+                    "text": _expected(h.api_url(api), k),
+                },
+                "everything": {
+                    "selector": "#olley-status",
+                    "attribute": "data-updates",
+                    "above": _updates(page),
+                },
+            }
+            got = _press(page, want)
+            if i < args.changes:
+                readouts_ms.append(got["readouts"])
+                everything_ms.append(got["everything"])
+                server_ms.append(float(page.inner_text("#olley-latency-ms")))
+                server_readouts_ms.append(
+                    float(page.locator("#olley-readouts-ms").text_content() or "nan")
+                )
+            else:
+                paused_ms.append(got["everything"])
             time.sleep(0.6)  # let go, look, move again
 
         # A drag: 20 steps as fast as the page takes the key presses.
         start = h.slider_value(page, LABEL)
-        thumb = h.slider_row(page, LABEL).locator("[role=slider]")
-        for _ in range(20):
-            thumb.press("ArrowRight")
-        t_last = time.perf_counter()
         final = _expected(h.api_url(api), round(start + 10.0, 3))
-        page.wait_for_function(
-            "(e) => document.querySelector('#olley-front-body-hz').textContent === e",
-            arg=final,
-            timeout=30_000,
-        )
-        drag_ms = 1000.0 * (time.perf_counter() - t_last)
-        page.close()
+        want = {"readouts": {"selector": "#olley-front-body-hz", "text": final}}
+        page.evaluate("(w) => { window.__olleyBench.want = w; }", want)
+        for _ in range(20):
+            page.keyboard.press("ArrowRight")
+        _wait_marks(page, want)
+        drag_ms = float(page.evaluate("() => window.__olleyBench.marks.readouts.frame"))
+        page.context.close()
         baseline_ms = _baseline_ms(browser, args.changes)
+        scene_baseline_ms = _baseline_ms(browser, args.changes, scene=True)
         browser.close()
 
-    def line(name: str, v: list[float]) -> str:
+    def line(name: str, v: list[float], note: str) -> str:
         return (
-            f"{name:<8} median {statistics.median(v):6.1f} ms   p90 {_p(v, 0.9):6.1f} ms   "
-            f"min {min(v):6.1f} ms   max {max(v):6.1f} ms   (n = {len(v)})"
+            f"{name:<11} median {statistics.median(v):6.1f} ms   p90 {_p(v, 0.9):6.1f} ms   "
+            f"min {min(v):6.1f} ms   max {max(v):6.1f} ms   (n = {len(v)})  [{note}]"
         )
 
     print(f"Slider change → updated readouts, curves and animation ({args.render} rendering)")
-    print(line("server", server_ms) + "  [everything]")
-    print(line("server", readouts_ms) + "  [readouts]")
-    print(line("browser", browser_ms))
+    print(line("page", readouts_ms, "key → frame drawing the new readouts"))
+    print(line("page", everything_ms, "key → frame drawing everything (readouts, curves, scene)"))
     if paused_ms:
-        print(line("browser", paused_ms) + "  [animation paused]")
-    print(line("baseline", baseline_ms) + "  [minimal viser app: one slider, one readout]")
-    ratio = statistics.median(browser_ms) / statistics.median(baseline_ms)
-    print(f"browser / baseline (medians): {ratio:.1f}×")
-    print(f"drag of 20 steps: final readout {drag_ms:.0f} ms after the last key press")
+        print(line("page", paused_ms, "everything, animation paused"))
+    print(line("server", server_readouts_ms, "slider value in → readouts sent"))
+    print(line("server", server_ms, "slider value in → everything sent"))
+    print(line("baseline", baseline_ms, "minimal viser app: one slider, one readout"))
+    print(line("baseline", scene_baseline_ms, "the same, and the slider moves a box in 3D"))
+    for name, base in (("baseline", baseline_ms), ("3D baseline", scene_baseline_ms)):
+        ratio = statistics.median(everything_ms) / statistics.median(base)
+        print(f"everything / {name} (medians): {ratio:.1f}×")
+    print(f"drag of 20 steps: final readout drawn {drag_ms:.0f} ms after the last key press")
     return 0
 
 

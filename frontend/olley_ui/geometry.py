@@ -599,12 +599,19 @@ def road_ribbon(
     vertices[1::2, 1] = y1
     vertices[0::2, 2] = z
     vertices[1::2, 2] = z
+    return vertices, strip_faces(n)
+
+
+def strip_faces(n: int) -> NDArray[np.uint32]:
+    """Faces of a strip of quads whose vertices 2i and 2i+1 are its two edges at sample i.
+
+    Two triangles per interval, (2i, 2i+2, 2i+3) then (2i, 2i+3, 2i+1): rows 0..n−2 hold the
+    first triangle of each interval and rows n−1..2n−3 the second. Seen with edge 2i at the
+    bottom and 2i+1 at the top, both run counter-clockwise.
+    """
     i = np.arange(n - 1, dtype=np.uint32)
-    a, b, c, e = 2 * i, 2 * i + 2, 2 * i + 3, 2 * i + 1  # (s_i,y0) (s_i+1,y0) (s_i+1,y1) (s_i,y1)
-    faces = np.concatenate(
-        [np.stack([a, b, c], axis=1), np.stack([a, c, e], axis=1)], axis=0
-    ).astype(np.uint32)
-    return vertices, faces
+    a, b, c, e = 2 * i, 2 * i + 2, 2 * i + 3, 2 * i + 1
+    return np.concatenate([np.stack([a, b, c], axis=1), np.stack([a, c, e], axis=1)], axis=0)
 
 
 LANE_LINE_WIDTH_M = 0.06
@@ -634,7 +641,7 @@ def road_marks(
     d = np.asarray(distance_m, dtype=np.float64)
     z_drawn = motion_scale * np.asarray(elevation_m, dtype=np.float64)
     parts: list[tuple[NDArray[np.float32], NDArray[np.uint32]]] = []
-    dash = (np.floor(d[:-1] / DASH_LENGTH_M) % 2 == 0).astype(bool)
+    dash = np.floor(d[:-1] / DASH_LENGTH_M) % 2 == 0
     for y, keep in ((EDGE_LINE_Y_M, None), (CENTRE_LINE_Y_M, dash)):
         v, f = road_ribbon(d, z_drawn + LANE_LINE_LIFT_M, width_m=LANE_LINE_WIDTH_M, centre_y_m=y)
         if keep is not None:  # the two faces of interval i are rows i and n - 1 + i

@@ -318,10 +318,7 @@ class CarScene:
         side_v[:, 1] = y_near
         side_v[0::2, 2] = -ROAD_SKIRT_DEPTH_M
         side_v[1::2, 2] = motion_scale * z
-        i = np.arange(n - 1, dtype=np.uint32)
-        side_f = np.concatenate(
-            [np.stack([2 * i, 2 * i + 2, 2 * i + 3], 1), np.stack([2 * i, 2 * i + 3, 2 * i + 1], 1)]
-        ).astype(np.uint32)
+        side_f = geo.strip_faces(n)
         marks_v, marks_f = geo.road_marks(d, z, motion_scale=motion_scale)
         s = self._scene
         with self._lock:

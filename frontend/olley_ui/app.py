@@ -1074,8 +1074,13 @@ class Session:
                 errors[name] = exc
             except Exception as exc:
                 errors[name] = ApiUnavailable(f"Unexpected error talking to the API: {exc!r}")
-            if not together and not is_stale() and self.alive:
-                self._apply_ready(groups, setup, got, applied, errors, done_at)
+            drawn = (
+                not together
+                and not is_stale()
+                and self.alive
+                and self._apply_ready(groups, setup, got, applied, errors, done_at)
+            )
+            if drawn:
                 self.client.flush()
         if together and not is_stale() and self.alive:
             with self.client.atomic():
@@ -1090,18 +1095,21 @@ class Session:
         applied: set[str],
         errors: dict[str, ApiError],
         done_at: dict[str, float],
-    ) -> None:
-        """Draw every group whose answers are all in and that is not drawn yet."""
+    ) -> bool:
+        """Draw every group whose answers are all in and that is not drawn yet; True if any."""
+        drew = False
         for group, members in groups.items():
             if group in applied or not all(m in got for m in members):
                 continue
             applied.add(group)
+            drew = True
             try:
                 with self._lock:
                     self._apply(group, setup, got)
                 done_at[group] = time.perf_counter()
             except Exception as exc:
                 errors[group] = ApiUnavailable(f"Could not draw the answer: {exc!r}")
+        return drew
 
     def _report_errors(self, errors: dict[str, ApiError]) -> bool:
         """Say the errors of a phase in the status banner; True if there were any."""

@@ -17,8 +17,8 @@ key that waits behind a long frame counts that wait):
   then puts that frame on screen, which JavaScript cannot time;
 - everything: the same for the status line of that setup, which the dashboard sends with
   the slider path's last answer (readouts, every curve, the new animation);
-- server: the dashboard's own figures, from receiving the slider value to handing the
-  readouts (and the last answer) to viser.
+- server: the dashboard's own figures, from receiving the slider value to having drawn the
+  readouts, and to sending everything (the readouts go out in that one batch).
 
 Then the same change with the animation paused, and a drag: 20 key presses as fast as the
 browser takes them, timed from the last one to the frame with its final readout (latest
@@ -260,8 +260,8 @@ def main() -> int:
     print(line("page", everything_ms, "key → frame drawing everything (readouts, curves, scene)"))
     if paused_ms:
         print(line("page", paused_ms, "everything, animation paused"))
-    print(line("server", server_readouts_ms, "slider value in → readouts sent"))
-    print(line("server", server_ms, "slider value in → everything sent"))
+    print(line("server", server_readouts_ms, "slider value in → readouts drawn"))
+    print(line("server", server_ms, "slider value in → everything sent (one batch)"))
     print(line("baseline", baseline_ms, "minimal viser app: one slider, one readout"))
     print(line("baseline", scene_baseline_ms, "the same, and the slider moves a box in 3D"))
     for name, base in (("baseline", baseline_ms), ("3D baseline", scene_baseline_ms)):

@@ -1362,6 +1362,13 @@ class Session:
         self._track = new
         if self._anim_time_s > track.duration_s:
             self._anim_time_s = 0.0
+        # The new car's pose goes out with the answers: one scene change, one round of 3D
+        # frames in the browser (viser keeps drawing for 250 ms after each), instead of a
+        # second round when the animation next draws a pose (for good, when paused).
+        sample = geo.sample_track(track, self._anim_time_s)
+        front, rear = self.scene.lift_off
+        sample = dataclasses.replace(sample, front_lift_off=front, rear_lift_off=rear)
+        self.scene.apply(geo.car_transforms(drawing, sample, self.motion_scale))
 
     def _draw_road(self, track: Track) -> None:
         d, z = geo.road_profile(track.track, track.drawing.wheelbase_m)

@@ -355,6 +355,11 @@ class CarScene:
 
     # --- per frame ---------------------------------------------------------------------------
 
+    @property
+    def lift_off(self) -> tuple[bool, bool]:
+        """Whether the front and rear tires are drawn red (lifted off) now."""
+        return self._lift_off
+
     def apply(self, t: geo.CarTransforms) -> None:
         """Assign one frame's poses (call inside ``client.atomic()`` for a tear-free frame)."""
         n = self._nodes

@@ -345,6 +345,7 @@ class Session:
         main.set_width(LEFT_WIDTH_PX)
 
         self.status_html = gui.add_html(ro.status_html("connecting", "Connecting to the API…"))
+        gui.add_html(ro.PAGE_STYLE_HTML)
         self.sliders: dict[str, Any] = {}
         tabs = gui.add_tab_group()
         with tabs.add_tab("Vehicle", viser.Icon.CAR):

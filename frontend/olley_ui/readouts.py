@@ -22,6 +22,19 @@ StatusKind = Literal["connecting", "ok", "down", "rejected"]
 
 FONT = "font-family: system-ui, -apple-system, 'Segoe UI', Roboto, sans-serif;"
 
+PAGE_STYLE_HTML = (
+    "<style>.mantine-ScrollArea-viewport:has(#olley-status) { will-change: transform; }</style>"
+)
+"""A stylesheet for the page, sent once as an HTML element of the left panel.
+
+It gives the left panel's scroll area a compositing layer of its own. Without one, the left
+and right panels are painted into the page's full-window layer, and every small change in
+either (the slider's thumb, the status line, a chart's title) re-rasters large tiles of that
+layer. Under software rendering (SwiftShader, ``benchmarks/bench_frame_cost.py``), such a
+frame cost the GPU process 62-72 ms instead of 25-28 ms. A browser that lacks ``:has`` just
+skips the rule.
+"""
+
 
 def fmt_hz(value: float) -> str:
     """A frequency as shown: 3 decimals below 10 Hz, 2 above (e.g. ``1.044``, ``10.53``)."""

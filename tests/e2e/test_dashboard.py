@@ -149,6 +149,21 @@ def test_scene_holds_the_car(page: Any) -> None:
         assert name in nodes, f"{name} missing from the scene"
 
 
+def test_the_left_panel_is_a_compositing_layer_of_its_own(page: Any) -> None:
+    """The page's stylesheet (``readouts.PAGE_STYLE_HTML``) matches viser's DOM: the scroll
+    area of the left panel, which holds the status line and the sliders, and only that one,
+    asks for a layer of its own (``benchmarks/bench_frame_cost.py`` says why)."""
+    got = page.evaluate(
+        """() => {
+            const status = document.querySelector('#olley-status');
+            return [...document.querySelectorAll('.mantine-ScrollArea-viewport')].map(
+                (v) => [v.contains(status), getComputedStyle(v).willChange]);
+        }"""
+    )
+    assert [will for has_status, will in got if has_status] == ["transform"]
+    assert all(will == "auto" for has_status, will in got if not has_status)
+
+
 def test_the_car_drives_and_the_body_moves(page: Any) -> None:
     # Sample the body and road poses for 1.5 loops over the default speed hump (8 cm over
     # 3.7 m at 30 km/h, ~5.2 s per loop); the browser updates poses only when it draws.

@@ -5,37 +5,41 @@ Run by hand (not a timed test)::
     .venv/bin/python benchmarks/bench_dashboard.py [--changes 30] [--render light|full]
 
 It starts the API and the dashboard on free ports, opens the dashboard in headless Chromium
-(Debian's, software WebGL), and moves the front spring slider by keyboard, one step at a time
-to a value not seen before, letting go between steps as a person does. Each change is timed
-in the page itself, from the key event's own time stamp (``KeyboardEvent.timeStamp``, so a
-key that waits behind a long frame counts that wait):
+(Debian's, software WebGL), and changes the front spring slider, each time to a value not
+seen before, letting go between changes as a person does, in four series: by key (ArrowRight
+on the focused thumb) with the animation playing, then paused; by click on the track, paused,
+then playing. Each change is timed in the page itself, from the input event's own time stamp
+(``timeStamp`` of the keydown or pointerdown, so an input that waits behind a long frame
+counts that wait), to the frame that draws everything: a ``MutationObserver`` sees the
+status line of the new setup, which the dashboard sends in one batch with the slider path's
+answers (readouts, every curve, the new animation), and the mark is taken once the main
+thread has rendered the frame that contains it (that frame if the change came inside its
+animation-frame callbacks, where viser applies batches that touch the scene, else the next
+one). The compositor then puts that frame on screen, which JavaScript cannot time. Beside it:
 
-- readouts: to the frame that draws the new front body frequency: a ``MutationObserver``
-  sees the DOM change, and the mark is taken once the main thread has rendered the frame
-  that contains it (that frame if the change came inside its animation-frame callbacks,
-  where viser applies batches that touch the scene, else the next one). The compositor
-  then puts that frame on screen, which JavaScript cannot time;
-- everything: the same for the status line of that setup, which the dashboard sends with
-  the slider path's last answer (readouts, every curve, the new animation);
-- server: the dashboard's own figures, from receiving the slider value to having drawn the
-  readouts, and to sending everything (the readouts go out in that one batch).
+- server: the dashboard's own figure, from receiving the slider value to sending everything;
+- GPU: the CPU time of the browser's GPU process during the change and the pause after it,
+  less its idle rate measured just before the series. Under SwiftShader this is where WebGL,
+  raster and compositing run, on the same two cores as the servers.
 
-Then the same change with the animation paused, and a drag: 20 key presses as fast as the
-browser takes them, timed from the last one to the frame with its final readout (latest
-wins, no queue of stale setups).
+Then a drag: 20 key presses as fast as the browser takes them, timed from the last one to the
+frame with its final readout (latest wins, no queue of stale setups).
 
-The baselines, in the same browser and run and timed the same way, are a minimal viser app
-(one slider, one HTML readout) and the same app whose slider also moves a box in 3D: the
-ratios of the medians say what Olley adds to viser's own round trip, without and with the
-3D frame that every change of the dashboard needs (the car drives a new simulation).
+The baselines, in the same browser and run and timed the same way by key, are a minimal viser
+app (one slider, one HTML readout) and the same app whose slider also moves a box in 3D: the
+ratios of the medians say what Olley adds to viser's own round trip, without and with the 3D
+frame that every change of the dashboard needs (the car drives a new simulation).
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 import statistics
 import sys
 import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -66,10 +70,12 @@ PAGE_TIMER = """
     }
     cb(t);
   });
-  document.addEventListener("keydown", (e) => {
-    bench.key = e.timeStamp;
-    bench.marks = {};
-  }, true);
+  for (const type of ["keydown", "pointerdown"]) {
+    document.addEventListener(type, (e) => {
+      bench.key = e.timeStamp;
+      bench.marks = {};
+    }, true);
+  }
   const rendered = (mark) => { mark.frame = performance.now() - bench.key; };
   const check = () => {
     if (bench.key === null) return;
@@ -94,6 +100,49 @@ PAGE_TIMER = """
 """
 
 
+def _gpu_cpu_s() -> float:
+    """CPU time [s] used so far by the browser's GPU processes (software WebGL, raster and
+    compositing all run there under SwiftShader), from ``/proc``."""
+    total = 0.0
+    for proc in Path("/proc").iterdir():
+        if not proc.name.isdigit():
+            continue
+        try:
+            if b"--type=gpu-process" not in (proc / "cmdline").read_bytes():
+                continue
+            fields = (proc / "stat").read_text().rsplit(")", 1)[1].split()
+        except OSError:
+            continue
+        total += (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+    return total
+
+
+class GpuMeter:
+    """GPU-process CPU time per change, above the page's idle rate: ``idle()`` first, then one
+    ``with meter:`` around each change and the time the page is left to draw it."""
+
+    def __init__(self) -> None:
+        self.idle_s_per_s = 0.0
+        self.per_change_s: list[float] = []
+        self._start = (0.0, 0.0)
+
+    def idle(self, seconds: float = 2.0) -> None:
+        cpu, wall = _gpu_cpu_s(), time.perf_counter()
+        time.sleep(seconds)
+        self.idle_s_per_s = (_gpu_cpu_s() - cpu) / (time.perf_counter() - wall)
+
+    def __enter__(self) -> None:
+        self._start = (_gpu_cpu_s(), time.perf_counter())
+
+    def __exit__(self, *_: object) -> None:
+        cpu, wall = self._start
+        used = _gpu_cpu_s() - cpu - self.idle_s_per_s * (time.perf_counter() - wall)
+        self.per_change_s.append(used)
+
+    def ms(self) -> list[float]:
+        return [1000.0 * s for s in self.per_change_s]
+
+
 def _wait_marks(page: Any, want: dict[str, dict[str, Any]], timeout_ms: float = 30_000) -> None:
     page.wait_for_function(
         "(names) => names.every((n) => window.__olleyBench.marks[n]?.frame !== undefined)",
@@ -103,13 +152,18 @@ def _wait_marks(page: Any, want: dict[str, dict[str, Any]], timeout_ms: float = 
     )
 
 
-def _press(page: Any, want: dict[str, dict[str, Any]], key: str = "ArrowRight") -> dict[str, float]:
-    """Press ``key`` on the focused slider; the frame times [ms] of each wanted change."""
+def _timed(page: Any, want: dict[str, dict[str, Any]], act: Callable[[], None]) -> dict[str, float]:
+    """Do ``act`` (a key press or a click); the frame times [ms] of each wanted change."""
     page.evaluate("(w) => { window.__olleyBench.want = w; }", want)
-    page.keyboard.press(key)
+    act()
     _wait_marks(page, want)
     marks = page.evaluate("() => window.__olleyBench.marks")
     return {name: float(marks[name]["frame"]) for name in want}
+
+
+def _press(page: Any, want: dict[str, dict[str, Any]], key: str = "ArrowRight") -> dict[str, float]:
+    """Press ``key`` on the focused slider; the frame times [ms] of each wanted change."""
+    return _timed(page, want, lambda: page.keyboard.press(key))
 
 
 def _new_page(browser: Any, url: str, ready_selector: str) -> Any:
@@ -178,6 +232,74 @@ def _updates(page: Any) -> int:
     return int(page.get_attribute("#olley-status", "data-updates") or 0)
 
 
+def _set_paused(page: Any, paused: bool) -> None:
+    page.get_by_role("tab", name="View").click()
+    box = page.get_by_label("Pause")
+    box.check() if paused else box.uncheck()
+    page.get_by_role("tab", name="Vehicle").click()
+
+
+@dataclass
+class Series:
+    """One series of changes: key (or click) → the frame that draws everything [ms], the
+    server's own time to send everything [ms], and the GPU process's CPU time [ms]."""
+
+    page_ms: list[float] = field(default_factory=list)
+    server_ms: list[float] = field(default_factory=list)
+    gpu_ms: list[float] = field(default_factory=list)
+
+
+def _series(page: Any, api_url: str, changes: int, *, click: bool) -> Series:
+    """``changes`` slider changes, each to a value not seen before (the client's cache of API
+    answers only serves the requests that this slider does not change), with a pause after
+    each as a person lets go, looks, and moves again.
+
+    By key: ArrowRight on the focused thumb (+0.5 kN/m). By click: a press on the track, in
+    turn 8 px right of where the thumb stood when the series began and back near it, 1 px
+    further right each time (one new value per click, sent at once, as by a person who
+    clicks where the value should be; a pixel is about 2 kN/m)."""
+    thumb = h.slider_row(page, LABEL).locator("[role=slider]")
+    box = thumb.bounding_box()
+    x0, y = box["x"] + 0.5 * box["width"], box["y"] + 0.5 * box["height"]
+    meter = GpuMeter()
+    meter.idle()
+    out = Series()
+    seen: set[float] = set()
+    for i in range(changes):
+        want = {
+            "everything": {
+                "selector": "#olley-status",
+                "attribute": "data-updates",
+                "above": _updates(page),
+            }
+        }
+        if click:
+            x = x0 + (8.0 if i % 2 == 0 else 0.0) + i
+
+            def act(x: float = x) -> None:
+                page.mouse.click(x, y)
+        else:
+
+            def act() -> None:
+                page.keyboard.press("ArrowRight")
+
+        with meter:
+            got = _timed(page, want, act)
+            time.sleep(0.6)  # let go, look, move again
+        value = h.slider_value(page, LABEL)
+        if value in seen:
+            raise AssertionError(f"k_s = {value} kN/m came twice: its answers were cached")
+        seen.add(value)
+        expected = _expected(api_url, value)
+        shown = page.inner_text("#olley-front-body-hz")
+        if shown != expected:
+            raise AssertionError(f"the page shows {shown} Hz, the API gives {expected} Hz")
+        out.page_ms.append(got["everything"])
+        out.server_ms.append(float(page.inner_text("#olley-latency-ms")))
+    out.gpu_ms = meter.ms()
+    return out
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--changes", type=int, default=30)
@@ -189,52 +311,25 @@ def main() -> int:
 
     from playwright.sync_api import sync_playwright
 
-    readouts_ms: list[float] = []
-    everything_ms: list[float] = []
-    paused_ms: list[float] = []
-    server_ms: list[float] = []
-    server_readouts_ms: list[float] = []
     with h.olley_stack(render=args.render) as (api, ui), sync_playwright() as p:
         browser = h.launch_browser(p)
         page = _new_page(browser, h.ui_url(ui), "#olley-status[data-updates]")
         time.sleep(2.0)
-        k = h.slider_value(page, LABEL)
         thumb = h.slider_row(page, LABEL).locator("[role=slider]")
-        thumb.focus()
-        for i in range(args.changes + args.paused_changes):
-            if i == args.changes:
-                # Same run, animation paused: what the page's 3D frames cost the readouts.
-                page.get_by_role("tab", name="View").click()
-                page.get_by_label("Pause").check()
-                page.get_by_role("tab", name="Vehicle").click()
-                thumb.focus()
-                time.sleep(1.0)
-            # Always a new value (never revisit one): the client's cache of API answers only
-            # serves the requests that this slider does not change.
-            k = round(k + 0.5, 3)
-            want = {
-                "readouts": {
-                    "selector": "#olley-front-body-hz",
-                    "text": _expected(h.api_url(api), k),
-                },
-                "everything": {
-                    "selector": "#olley-status",
-                    "attribute": "data-updates",
-                    "above": _updates(page),
-                },
-            }
-            got = _press(page, want)
-            if i < args.changes:
-                readouts_ms.append(got["readouts"])
-                everything_ms.append(got["everything"])
-                server_ms.append(float(page.inner_text("#olley-latency-ms")))
-                server_readouts_ms.append(
-                    float(page.locator("#olley-readouts-ms").text_content() or "nan")
-                )
-            else:
-                paused_ms.append(got["everything"])
-            time.sleep(0.6)  # let go, look, move again
-
+        series: dict[str, Series] = {}
+        paused_now = False
+        for name, paused, n in (
+            ("key", False, args.changes),
+            ("key, paused", True, args.paused_changes),
+            ("click, paused", True, args.paused_changes),
+            ("click", False, args.changes),
+        ):
+            if paused != paused_now:
+                _set_paused(page, paused)
+                paused_now = paused
+            thumb.focus()
+            time.sleep(1.0)
+            series[name] = _series(page, h.api_url(api), n, click=name.startswith("click"))
         # A drag: 20 steps as fast as the page takes the key presses.
         start = h.slider_value(page, LABEL)
         final = _expected(h.api_url(api), round(start + 10.0, 3))
@@ -251,22 +346,21 @@ def main() -> int:
 
     def line(name: str, v: list[float], note: str) -> str:
         return (
-            f"{name:<11} median {statistics.median(v):6.1f} ms   p90 {_p(v, 0.9):6.1f} ms   "
+            f"{name:<22} median {statistics.median(v):6.1f} ms   p90 {_p(v, 0.9):6.1f} ms   "
             f"min {min(v):6.1f} ms   max {max(v):6.1f} ms   (n = {len(v)})  [{note}]"
         )
 
     print(f"Slider change → updated readouts, curves and animation ({args.render} rendering)")
-    print(line("page", readouts_ms, "key → frame drawing the new readouts"))
-    print(line("page", everything_ms, "key → frame drawing everything (readouts, curves, scene)"))
-    if paused_ms:
-        print(line("page", paused_ms, "everything, animation paused"))
-    print(line("server", server_readouts_ms, "slider value in → readouts drawn"))
-    print(line("server", server_ms, "slider value in → everything sent (one batch)"))
+    for name, ser in series.items():
+        print(line(f"page ({name})", ser.page_ms, "input → frame drawing everything"))
+        print(line("  server", ser.server_ms, "slider value in → everything sent"))
+        print(line("  GPU", ser.gpu_ms, "GPU-process CPU per change, above idle"))
     print(line("baseline", baseline_ms, "minimal viser app: one slider, one readout"))
     print(line("baseline", scene_baseline_ms, "the same, and the slider moves a box in 3D"))
     for name, base in (("baseline", baseline_ms), ("3D baseline", scene_baseline_ms)):
-        ratio = statistics.median(everything_ms) / statistics.median(base)
-        print(f"everything / {name} (medians): {ratio:.1f}×")
+        for kind in ("key", "click"):
+            ratio = statistics.median(series[kind].page_ms) / statistics.median(base)
+            print(f"{kind} / {name} (medians): {ratio:.1f}×")
     print(f"drag of 20 steps: final readout drawn {drag_ms:.0f} ms after the last key press")
     return 0
 

@@ -939,14 +939,6 @@ class Session:
             "hc": lambda: api.half_car_frequency_response(st.half_car_frequency_request(setup)),
             "sim": simulate,
         }
-        if setup.study_parameter != "none":
-
-            def study_job() -> QuarterCarParameterStudyResponse:
-                body = st.parameter_study_request(setup, quarter_car("front"))
-                assert body is not None
-                return api.parameter_study(body)
-
-            jobs["study"] = study_job
         groups: dict[str, tuple[str, ...]] = {
             "readouts": ("pb", "qf", "qr", "hm"),
             # The curves wait for the simulation: it carries the API's excitation frequency,
@@ -955,8 +947,6 @@ class Session:
             "wheelbase": ("wb", "hc", "sim"),
             "sim": ("sim", "pb"),
         }
-        if setup.study_parameter != "none":
-            groups["study"] = ("study", "sim")
         got: dict[str, Any] = {}
         futures: dict[Future[Any], str] = {eq_future: "eq"}
         futures |= {ex.submit(fn): name for name, fn in jobs.items()}
@@ -988,6 +978,20 @@ class Session:
             self.updates_applied,
         )
         self.client.flush()  # the status goes out with the slider path's answers
+
+        # The parameter study (the Study tab) right after: its family of five curves is the
+        # slider path's costliest request, and the API's cores are shared with the browser.
+        if setup.study_parameter != "none":
+
+            def study_job() -> QuarterCarParameterStudyResponse:
+                body = st.parameter_study_request(setup, quarter_car("front"))
+                assert body is not None
+                return api.parameter_study(body)
+
+            futures = {ex.submit(study_job): "study"}
+            errors, _ = self._run_phase(futures, {"study": ("study", "sim")}, setup, got, is_stale)
+            if is_stale() or not self.alive or self._report_errors(errors):
+                return
 
         # Road & comfort, after the slider path above has been drawn: the random response,
         # the limits and the tire table, then (once the sliders rest) the slower search of

@@ -23,7 +23,10 @@ import httpx
 import pytest
 from olley_shared.schemas.half_car import HalfCarEquivalentsResponse
 from olley_shared.schemas.presets import PresetsResponse
-from olley_shared.schemas.quarter_car import QuarterCarModesResponse
+from olley_shared.schemas.quarter_car import (
+    QuarterCarModesResponse,
+    QuarterCarParameterStudyResponse,
+)
 from olley_shared.schemas.random_response import HalfCarRandomResponse
 from olley_ui import state as st
 from olley_ui.readouts import fmt_hz
@@ -103,12 +106,17 @@ def _api(stack: tuple[h.Service, h.Service]) -> str:
     return h.api_url(stack[0])
 
 
-def _front_body_hz(stack: tuple[h.Service, h.Service], setup: st.Setup) -> float:
-    """The front body frequency as a script gets it: the API's equivalents, then its modes."""
+def _front_quarter_car(stack: tuple[h.Service, h.Service], setup: st.Setup) -> dict[str, Any]:
+    """The front quarter car of the setup, from the API's half-car equivalents."""
     r = httpx.post(f"{_api(stack)}/api/v1/half-car/equivalents", json=st.half_car_vehicle(setup))
     r.raise_for_status()
-    quarter_car = HalfCarEquivalentsResponse.model_validate_json(r.content).front_quarter_car
-    r = httpx.post(f"{_api(stack)}/api/v1/quarter-car/modes", json=quarter_car.model_dump())
+    return HalfCarEquivalentsResponse.model_validate_json(r.content).front_quarter_car.model_dump()
+
+
+def _front_body_hz(stack: tuple[h.Service, h.Service], setup: st.Setup) -> float:
+    """The front body frequency as a script gets it: the API's equivalents, then its modes."""
+    quarter_car = _front_quarter_car(stack, setup)
+    r = httpx.post(f"{_api(stack)}/api/v1/quarter-car/modes", json=quarter_car)
     r.raise_for_status()
     return QuarterCarModesResponse.model_validate_json(r.content).modes[0].natural_frequency_hz
 
@@ -240,6 +248,43 @@ def test_moving_a_slider_updates_the_readout_to_the_api_value(
     expected = fmt_hz(_front_body_hz(stack, st.Setup(front_spring_rate_n_per_m=k_kn * 1000.0)))
     assert expected != before
     assert _wait_text(page, "#olley-front-body-hz", expected) == expected
+
+
+def test_the_study_tab_draws_the_api_family_of_the_new_setup(
+    page: Any, stack: tuple[h.Service, h.Service]
+) -> None:
+    """After a slider change, the Study chart holds the API's parameter study of the new
+    front quarter car (by default over the unsprung mass), curve by curve."""
+    page.get_by_role("tab", name="Study").click()
+    h.press_slider(page, "Spring k_s [kN/m]", times=3)
+    k_kn = h.slider_value(page, "Spring k_s [kN/m]")
+    assert k_kn == pytest.approx(45.5)
+    setup = st.Setup(front_spring_rate_n_per_m=k_kn * 1000.0)
+    body = st.parameter_study_request(setup, _front_quarter_car(stack, setup))
+    r = httpx.post(f"{_api(stack)}/api/v1/quarter-car/parameter-study", json=body)
+    r.raise_for_status()
+    study = QuarterCarParameterStudyResponse.model_validate_json(r.content)
+    assert study.parameter == "unsprung_mass_kg"
+    expected = [item.body_transmissibility for item in study.responses]
+    read = """() => {
+        const charts = Object.values(window.__viserTestpoints?.uplots ?? {});
+        const u = charts.find((c) => (c.chart.root.querySelector('.u-title')?.textContent ?? '')
+            .startsWith('Parameter study'));
+        return u ? u.chart.data.slice(1, 6).map((y) => Array.from(y)) : null;
+    }"""
+    deadline = time.monotonic() + 20.0
+    while True:
+        shown = page.evaluate(read)
+        if shown is not None and len(shown[0]) == len(expected[0]):
+            diff = max(
+                abs(a - b) / abs(b)
+                for ys, zs in zip(shown, expected, strict=True)
+                for a, b in zip(ys, zs, strict=True)
+            )
+            if diff < 1e-5:
+                break
+        assert time.monotonic() < deadline, "the Study chart never showed the API's family"
+        time.sleep(0.2)
 
 
 def test_a_preset_fills_the_sliders(page: Any, stack: tuple[h.Service, h.Service]) -> None:

@@ -34,6 +34,7 @@ frame that every change of the dashboard needs (the car drives a new simulation)
 from __future__ import annotations
 
 import argparse
+import contextlib
 import os
 import statistics
 import sys
@@ -242,14 +243,15 @@ def _set_paused(page: Any, paused: bool) -> None:
 @dataclass
 class Series:
     """One series of changes: key (or click) → the frame that draws everything [ms], the
-    server's own time to send everything [ms], and the GPU process's CPU time [ms]."""
+    server's own time to send everything [ms], and, with the animation paused (else the
+    animation's own frames would be counted), the GPU process's CPU time [ms]."""
 
     page_ms: list[float] = field(default_factory=list)
     server_ms: list[float] = field(default_factory=list)
     gpu_ms: list[float] = field(default_factory=list)
 
 
-def _series(page: Any, api_url: str, changes: int, *, click: bool) -> Series:
+def _series(page: Any, api_url: str, changes: int, *, click: bool, paused: bool) -> Series:
     """``changes`` slider changes, each to a value not seen before (the client's cache of API
     answers only serves the requests that this slider does not change), with a pause after
     each as a person lets go, looks, and moves again.
@@ -262,7 +264,8 @@ def _series(page: Any, api_url: str, changes: int, *, click: bool) -> Series:
     box = thumb.bounding_box()
     x0, y = box["x"] + 0.5 * box["width"], box["y"] + 0.5 * box["height"]
     meter = GpuMeter()
-    meter.idle()
+    if paused:
+        meter.idle()
     out = Series()
     seen: set[float] = set()
     for i in range(changes):
@@ -283,7 +286,7 @@ def _series(page: Any, api_url: str, changes: int, *, click: bool) -> Series:
             def act() -> None:
                 page.keyboard.press("ArrowRight")
 
-        with meter:
+        with meter if paused else contextlib.nullcontext():
             got = _timed(page, want, act)
             time.sleep(0.6)  # let go, look, move again
         value = h.slider_value(page, LABEL)
@@ -296,7 +299,7 @@ def _series(page: Any, api_url: str, changes: int, *, click: bool) -> Series:
             raise AssertionError(f"the page shows {shown} Hz, the API gives {expected} Hz")
         out.page_ms.append(got["everything"])
         out.server_ms.append(float(page.inner_text("#olley-latency-ms")))
-    out.gpu_ms = meter.ms()
+    out.gpu_ms = meter.ms() if paused else []
     return out
 
 
@@ -329,7 +332,9 @@ def main() -> int:
                 paused_now = paused
             thumb.focus()
             time.sleep(1.0)
-            series[name] = _series(page, h.api_url(api), n, click=name.startswith("click"))
+            series[name] = _series(
+                page, h.api_url(api), n, click=name.startswith("click"), paused=paused
+            )
         # A drag: 20 steps as fast as the page takes the key presses.
         start = h.slider_value(page, LABEL)
         final = _expected(h.api_url(api), round(start + 10.0, 3))
@@ -354,7 +359,8 @@ def main() -> int:
     for name, ser in series.items():
         print(line(f"page ({name})", ser.page_ms, "input → frame drawing everything"))
         print(line("  server", ser.server_ms, "slider value in → everything sent"))
-        print(line("  GPU", ser.gpu_ms, "GPU-process CPU per change, above idle"))
+        if ser.gpu_ms:
+            print(line("  GPU", ser.gpu_ms, "GPU-process CPU per change, above idle"))
     print(line("baseline", baseline_ms, "minimal viser app: one slider, one readout"))
     print(line("baseline", scene_baseline_ms, "the same, and the slider moves a box in 3D"))
     for name, base in (("baseline", baseline_ms), ("3D baseline", scene_baseline_ms)):

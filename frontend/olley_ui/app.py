@@ -1370,10 +1370,14 @@ class Session:
         # The new car's pose goes out with the answers: one scene change, one round of 3D
         # frames in the browser (viser keeps drawing for 250 ms after each), instead of a
         # second round when the animation next draws a pose (for good, when paused).
-        sample = geo.sample_track(track, self._anim_time_s)
-        front, rear = self.scene.lift_off
-        sample = dataclasses.replace(sample, front_lift_off=front, rear_lift_off=rear)
-        self.scene.apply(geo.car_transforms(drawing, sample, self.motion_scale))
+        self._draw_pose(new, self._anim_time_s, self.scene.lift_off)
+
+    def _draw_pose(self, track: Track, t_s: float, lift_off: tuple[bool, bool]) -> None:
+        """Pose the car at time ``t_s`` of ``track``, with the tires red as ``lift_off`` says
+        (front, rear). Call under ``self._lock``, inside ``client.atomic()``."""
+        sample = geo.sample_track(track.track, t_s)
+        sample = dataclasses.replace(sample, front_lift_off=lift_off[0], rear_lift_off=lift_off[1])
+        self.scene.apply(geo.car_transforms(track.drawing, sample, self.motion_scale))
 
     def _draw_road(self, track: Track) -> None:
         d, z = geo.road_profile(track.track, track.drawing.wheelbase_m)
@@ -1396,21 +1400,17 @@ class Session:
                 if self._anim_time_s > track.track.duration_s + LOOP_PAUSE_S:
                     self._anim_time_s = 0.0
                     t_prev = 0.0
-                sample = geo.sample_track(track.track, self._anim_time_s)
                 # Red tires: every lift-off since the last frame, held long enough to be seen.
                 front, rear = geo.lift_off_between(track.track, t_prev, self._anim_time_s)
                 if front:
                     lift_until[0] = now + LIFT_OFF_HOLD_S
                 if rear:
                     lift_until[1] = now + LIFT_OFF_HOLD_S
-                sample = dataclasses.replace(
-                    sample, front_lift_off=now < lift_until[0], rear_lift_off=now < lift_until[1]
-                )
                 if now >= self._scene_hold_until:  # else a change computes: keep the page free
-                    transforms = geo.car_transforms(track.drawing, sample, self.motion_scale)
+                    lift = (now < lift_until[0], now < lift_until[1])
                     try:
                         with self._lock, self.client.atomic():
-                            self.scene.apply(transforms)
+                            self._draw_pose(track, self._anim_time_s, lift)
                     except Exception:
                         if not self.alive:
                             return

@@ -233,13 +233,6 @@ def _updates(page: Any) -> int:
     return int(page.get_attribute("#olley-status", "data-updates") or 0)
 
 
-def _set_paused(page: Any, paused: bool) -> None:
-    page.get_by_role("tab", name="View").click()
-    box = page.get_by_label("Pause")
-    box.check() if paused else box.uncheck()
-    page.get_by_role("tab", name="Vehicle").click()
-
-
 @dataclass
 class Series:
     """One series of changes: key (or click) → the frame that draws everything [ms], the
@@ -328,7 +321,7 @@ def main() -> int:
             ("click", False, args.changes),
         ):
             if paused != paused_now:
-                _set_paused(page, paused)
+                h.set_paused(page, paused)
                 paused_now = paused
             thumb.focus()
             time.sleep(1.0)

@@ -88,9 +88,7 @@ def main() -> int:
                 page.add_style_tag(content=args.css)
             if args.js:
                 page.evaluate(args.js)
-            page.get_by_role("tab", name="View").click()
-            page.get_by_label("Pause").check()
-            page.get_by_role("tab", name="Vehicle").click()
+            h.set_paused(page, True)
             time.sleep(2.0)
             for name, change in CHANGES.items():
                 got[name] += _swap_ms(browser, page, change, args.changes)

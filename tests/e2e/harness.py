@@ -143,6 +143,14 @@ def close_notifications(page: Any) -> None:
             button.click(timeout=1000)
 
 
+def set_paused(page: Any, paused: bool) -> None:
+    """Pause (or play) the animation with the View tab's checkbox, then show the Vehicle tab."""
+    page.get_by_role("tab", name="View").click()
+    box = page.get_by_label("Pause")
+    box.check() if paused else box.uncheck()
+    page.get_by_role("tab", name="Vehicle").click()
+
+
 def slider_row(page: Any, label: str, nth: int = 0) -> Any:
     """The GUI row of the slider labelled exactly ``label`` (the nth one with that label)."""
     pattern = re.compile("^" + re.escape(label) + "$")

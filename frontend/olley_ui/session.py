@@ -333,9 +333,8 @@ class Session:
         if not self.alive:
             return
         t0 = time.perf_counter()
-        changed_at = self._changed_at
-        from_change = changed_at is not None and changed_at <= t0  # not a first or a retry
-        start = changed_at if from_change and changed_at is not None else t0
+        changed_at = self._changed_at  # (none, or a later one, for a first setup or a retry)
+        start = changed_at if changed_at is not None and changed_at <= t0 else t0
         try:
             answer = self.pipeline.report(setup)
         except ApiError as error:

@@ -19,5 +19,6 @@ simulation          exact time-domain response of the half car over the continuo
 road_psd            road PSDs, ISO 8608 classes, profile synthesis and classification
 tire_nonuniformity  imbalance, radial force harmonics from runout, critical speeds
 comfort             Janeway, ISO 2631-1 Wk/Wd, a_w, VDV, ISO 2631 (1978), absorbed power
-random_response     quarter and half car on a road PSD, the ride-limiting speed
+spectral            exact band integrals of rational spectra (pole–residue form), batched
+random_response     quarter and half car on a road PSD, one or many designs; ride-limiting speed
 """

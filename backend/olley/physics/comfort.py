@@ -296,17 +296,54 @@ def third_octave_bands(frequency_hz: ArrayLike, psd: ArrayLike) -> ThirdOctaveBa
     response to vibrations".
     """
     f, s = _psd_pair(frequency_hz, psd)
+    bands = covered_third_octaves(float(f[0]), float(f[-1]))
+    mean_square = (
+        band_integrals(f, s, bands.lower_hz, bands.upper_hz)
+        if bands.centre_hz.size
+        else np.zeros(0)
+    )
+    return with_band_mean_squares(bands, mean_square)
+
+
+def covered_third_octaves(low_hz: float, high_hz: float) -> ThirdOctaveBands:
+    """The third-octave bands 0.5–80 Hz that lie whole within [low, high], with zero r.m.s.
+
+    Parameters
+    ----------
+    low_hz, high_hz : float
+        The range covered [Hz], 0 < low < high.
+
+    Returns
+    -------
+    ThirdOctaveBands
+        Centres and edges of the covered bands (edges clipped to the range within 1e-12); ``rms``
+        is zero, for :func:`with_band_mean_squares` to fill.
+
+    References
+    ----------
+    IEC 61260 (base-10 third-octave bands); ISO 2631:1978 clause 4.
+    """
     centres = np.asarray(THIRD_OCTAVE_CENTRES_HZ)
     lower, upper = centres / BAND_HALF_WIDTH, centres * BAND_HALF_WIDTH
-    covered = (lower >= f[0] * (1.0 - 1e-12)) & (upper <= f[-1] * (1.0 + 1e-12))
-    lower, upper = np.maximum(lower[covered], f[0]), np.minimum(upper[covered], f[-1])
-    mean_square = band_integrals(f, s, lower, upper) if covered.any() else np.zeros(0)
+    covered = (lower >= low_hz * (1.0 - 1e-12)) & (upper <= high_hz * (1.0 + 1e-12))
     return ThirdOctaveBands(
         centre_hz=centres[covered],
         nominal_centre_hz=np.asarray(NOMINAL_CENTRES_HZ)[covered],
-        lower_hz=lower,
-        upper_hz=upper,
-        rms=np.sqrt(np.maximum(mean_square, 0.0)),
+        lower_hz=np.maximum(lower[covered], low_hz),
+        upper_hz=np.minimum(upper[covered], high_hz),
+        rms=np.zeros(int(covered.sum())),
+    )
+
+
+def with_band_mean_squares(bands: ThirdOctaveBands, mean_square: ArrayLike) -> ThirdOctaveBands:
+    """``bands`` with ``rms`` = √(mean square) of each band (negative round-off taken as 0)."""
+    ms = np.asarray(mean_square, dtype=np.float64)
+    return ThirdOctaveBands(
+        centre_hz=bands.centre_hz,
+        nominal_centre_hz=bands.nominal_centre_hz,
+        lower_hz=bands.lower_hz,
+        upper_hz=bands.upper_hz,
+        rms=np.sqrt(np.maximum(ms, 0.0)),
     )
 
 
@@ -357,7 +394,7 @@ ZeroPoleGain = tuple[NDArray[np.complex128], NDArray[np.complex128], float]
 """Analog zeros [rad/s], poles [rad/s] and gain of a transfer function H(s)."""
 
 
-def _weighting_zpk(name: str) -> ZeroPoleGain:
+def weighting_zpk(name: str) -> ZeroPoleGain:
     """Analog zeros, poles and gain of a weighting (ISO 2631-1 Annex A).
 
     H(s) = H_h H_l H_t H_s with (ω_i = 2π f_i)
@@ -421,7 +458,7 @@ def weighting_gain(weighting: str, frequency_hz: ArrayLike) -> FloatArray:
     tabulated values; ISO 8041:2005 Table 3.1 (Larson Davis HVM200 Reference Manual, p. 3-14).
     """
     f = _positive_array(frequency_hz, "frequency_hz")
-    z, p, k = _weighting_zpk(weighting)
+    z, p, k = weighting_zpk(weighting)
     _, h = signal.freqs_zpk(z, p, k, worN=2.0 * np.pi * f)
     return np.asarray(np.abs(h), dtype=np.float64)
 
@@ -478,7 +515,7 @@ def weight_time_history(
     for risk assessments of workers exposed to vibration" (the bilinear realisation and its
     error near fs/2).
     """
-    return _analog_filter_response(acceleration_m_s2, sample_rate_hz, _weighting_zpk(weighting))
+    return _analog_filter_response(acceleration_m_s2, sample_rate_hz, weighting_zpk(weighting))
 
 
 def _analog_filter_response(
@@ -862,7 +899,7 @@ def iso2631_1978_boundaries(frequency_hz: ArrayLike, exposure_time_h: float) -> 
 # --------------------------------------------------------------------------------------------
 
 
-def _absorbed_power_zpk() -> ZeroPoleGain:
+def absorbed_power_zpk() -> ZeroPoleGain:
     """H_ap(s) = 14.5 s (s + 44) / ((s + 63)(s² + 24 s + 750)), input [ft/s²], output² [W]."""
     zeros = np.array([0.0, -44.0], dtype=np.complex128)
     poles = np.concatenate(
@@ -900,7 +937,7 @@ def absorbed_power_gain_w_per_m2_s4(frequency_hz: ArrayLike) -> FloatArray:
     bilinear coefficients of which this analog H_ap is the inverse); lecture "Absorbed power".
     """
     f = _positive_array(frequency_hz, "frequency_hz")
-    z, p, k = _absorbed_power_zpk()
+    z, p, k = absorbed_power_zpk()
     _, h = signal.freqs_zpk(z, p, k, worN=2.0 * np.pi * f)
     return np.asarray(np.abs(h) ** 2 * FEET_PER_METRE**2, dtype=np.float64)
 
@@ -964,7 +1001,7 @@ def absorbed_power_w(acceleration_m_s2: ArrayLike, sample_rate_hz: float) -> flo
     H_ap, there by the bilinear transform); ISO 2631-1:1997 clause 1 (scope: 0.5–80 Hz for
     health, comfort and perception).
     """
-    zeros, poles, gain = _absorbed_power_zpk()  # ft/s² in: the gain takes m/s²
+    zeros, poles, gain = absorbed_power_zpk()  # ft/s² in: the gain takes m/s²
     y = _analog_filter_response(
         acceleration_m_s2, sample_rate_hz, (zeros, poles, gain * FEET_PER_METRE)
     )

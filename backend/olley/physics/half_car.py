@@ -24,6 +24,7 @@ Fig 5.35 (vehicle passing over a bump).
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Literal
 
@@ -210,17 +211,17 @@ class HalfCarMatrices:
     road_damping: FloatArray
 
 
-def _coupling(l_f: float, l_r: float, front: float, rear: float) -> FloatArray:
-    """Suspension (spring or damper) matrix of the body and wheels for rates (front, rear)."""
-    return np.array(
-        [
-            [front + rear, -front * l_f + rear * l_r, -front, -rear],
-            [-front * l_f + rear * l_r, front * l_f**2 + rear * l_r**2, front * l_f, -rear * l_r],
-            [-front, front * l_f, front, 0.0],
-            [-rear, -rear * l_r, 0.0, rear],
-        ],
-        dtype=np.float64,
-    )
+def _coupling(l_f: FloatArray, l_r: FloatArray, front: FloatArray, rear: FloatArray) -> FloatArray:
+    """Suspension (spring or damper) matrices (N, 4, 4) of the body and wheels for rates (front,
+    rear), each of shape (N,)."""
+    zero = np.zeros_like(front)
+    rows = [
+        [front + rear, -front * l_f + rear * l_r, -front, -rear],
+        [-front * l_f + rear * l_r, front * l_f**2 + rear * l_r**2, front * l_f, -rear * l_r],
+        [-front, front * l_f, front, zero],
+        [-rear, -rear * l_r, zero, rear],
+    ]
+    return np.stack([np.stack(row, axis=-1) for row in rows], axis=-2)
 
 
 def half_car_matrices(car: HalfCar) -> HalfCarMatrices:
@@ -272,23 +273,95 @@ def half_car_matrices(car: HalfCar) -> HalfCarMatrices:
     Lecture slides "Quarter car model" and "Pitch and bounce" (equation of system dynamics);
     Wong Fig 7.3 (7-dof model, of which this is the side view) and Fig 7.7.
     """
-    l_f, l_r = car.front_axle_to_cg_m, car.rear_axle_to_cg_m
-    f, r = car.front, car.rear
-    mass = np.diag(
-        [car.sprung_mass_kg, car.pitch_inertia_kg_m2, f.unsprung_mass_kg, r.unsprung_mass_kg]
+    batch = half_car_matrices_batch(half_car_arrays(car))
+    return HalfCarMatrices(*(getattr(batch, name)[0] for name in HALF_CAR_MATRIX_NAMES))
+
+
+HALF_CAR_FIELDS: tuple[str, ...] = (
+    "sprung_mass_kg",
+    "pitch_radius_of_gyration_m",
+    "front_axle_to_cg_m",
+    "rear_axle_to_cg_m",
+    *(
+        f"{axle}.{name}"
+        for axle in ("front", "rear")
+        for name in (
+            "unsprung_mass_kg",
+            "spring_rate_n_per_m",
+            "damping_n_s_per_m",
+            "tire_rate_n_per_m",
+            "tire_damping_n_s_per_m",
+        )
+    ),
+)
+"""The half car's fields, the axles' with dotted names ("front.spring_rate_n_per_m")."""
+
+HALF_CAR_MATRIX_NAMES: tuple[str, ...] = (
+    "mass",
+    "damping",
+    "stiffness",
+    "road_stiffness",
+    "road_damping",
+)
+
+
+def half_car_arrays(car: HalfCar) -> dict[str, FloatArray]:
+    """The fields of one half car as arrays of one value, keyed by :data:`HALF_CAR_FIELDS`."""
+    values: dict[str, FloatArray] = {}
+    for name in HALF_CAR_FIELDS:
+        owner: object = car
+        *path, leaf = name.split(".")
+        for part in path:
+            owner = getattr(owner, part)
+        values[name] = np.array([float(getattr(owner, leaf))])
+    return values
+
+
+def half_car_matrices_batch(params: Mapping[str, ArrayLike]) -> HalfCarMatrices:
+    """The matrices of :func:`half_car_matrices` for N half cars at once.
+
+    Parameters
+    ----------
+    params : mapping of str to array_like, shape (N,)
+        Every name of :data:`HALF_CAR_FIELDS` (values checked by the caller).
+
+    Returns
+    -------
+    HalfCarMatrices
+        With a leading axis N: M, C, K of shape (N, 4, 4), K_0 and C_0 of shape (N, 4, 2).
+
+    References
+    ----------
+    Lecture slides "Quarter car model" and "Pitch and bounce"; Wong Fig 7.3 and Fig 7.7.
+    """
+    p = dict(
+        zip(
+            HALF_CAR_FIELDS,
+            np.broadcast_arrays(
+                *(np.atleast_1d(np.asarray(params[k], dtype=np.float64)) for k in HALF_CAR_FIELDS)
+            ),
+            strict=True,
+        )
     )
-    stiffness = _coupling(l_f, l_r, f.spring_rate_n_per_m, r.spring_rate_n_per_m)
-    stiffness[2, 2] += f.tire_rate_n_per_m
-    stiffness[3, 3] += r.tire_rate_n_per_m
-    damping = _coupling(l_f, l_r, f.damping_n_s_per_m, r.damping_n_s_per_m)
-    damping[2, 2] += f.tire_damping_n_s_per_m
-    damping[3, 3] += r.tire_damping_n_s_per_m
-    road_stiffness = np.zeros((4, 2))
-    road_stiffness[2, 0] = f.tire_rate_n_per_m
-    road_stiffness[3, 1] = r.tire_rate_n_per_m
-    road_damping = np.zeros((4, 2))
-    road_damping[2, 0] = f.tire_damping_n_s_per_m
-    road_damping[3, 1] = r.tire_damping_n_s_per_m
+    n = p["sprung_mass_kg"].shape[0]
+    l_f, l_r = p["front_axle_to_cg_m"], p["rear_axle_to_cg_m"]
+    mass = np.zeros((n, 4, 4))
+    mass[:, 0, 0] = p["sprung_mass_kg"]
+    mass[:, 1, 1] = p["sprung_mass_kg"] * p["pitch_radius_of_gyration_m"] ** 2
+    mass[:, 2, 2] = p["front.unsprung_mass_kg"]
+    mass[:, 3, 3] = p["rear.unsprung_mass_kg"]
+    stiffness = _coupling(l_f, l_r, p["front.spring_rate_n_per_m"], p["rear.spring_rate_n_per_m"])
+    stiffness[:, 2, 2] += p["front.tire_rate_n_per_m"]
+    stiffness[:, 3, 3] += p["rear.tire_rate_n_per_m"]
+    damping = _coupling(l_f, l_r, p["front.damping_n_s_per_m"], p["rear.damping_n_s_per_m"])
+    damping[:, 2, 2] += p["front.tire_damping_n_s_per_m"]
+    damping[:, 3, 3] += p["rear.tire_damping_n_s_per_m"]
+    road_stiffness = np.zeros((n, 4, 2))
+    road_stiffness[:, 2, 0] = p["front.tire_rate_n_per_m"]
+    road_stiffness[:, 3, 1] = p["rear.tire_rate_n_per_m"]
+    road_damping = np.zeros((n, 4, 2))
+    road_damping[:, 2, 0] = p["front.tire_damping_n_s_per_m"]
+    road_damping[:, 3, 1] = p["rear.tire_damping_n_s_per_m"]
     return HalfCarMatrices(mass, damping, stiffness, road_stiffness, road_damping)
 
 
@@ -340,34 +413,60 @@ def half_car_state_space(
     ----------
     Lecture slides "Quarter car model" and "Pitch and bounce"; Wong Fig 7.3 and Fig 7.7.
     """
-    mats = half_car_matrices(car)
+    a, b, c, d = half_car_state_space_batch(half_car_arrays(car))
+    return a[0], b[0], c[0], d[0]
+
+
+def half_car_state_space_batch(
+    params: Mapping[str, ArrayLike],
+) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
+    """The state-space model of :func:`half_car_state_space` for N half cars at once.
+
+    Parameters
+    ----------
+    params : mapping of str to array_like, shape (N,)
+        Every name of :data:`HALF_CAR_FIELDS`.
+
+    Returns
+    -------
+    A (N, 8, 8), B (N, 8, 4), C (N, 10, 8), D (N, 10, 4)
+
+    References
+    ----------
+    Lecture slides "Quarter car model" and "Pitch and bounce"; Wong Fig 7.3 and Fig 7.7.
+    """
+    mats = half_car_matrices_batch(params)
+    diagonal = np.diagonal(mats.mass, axis1=-2, axis2=-1)
     with np.errstate(over="ignore", divide="ignore"):  # checked just below
-        m_inv = np.diag(1.0 / np.diag(mats.mass))
-    if not np.all(np.isfinite(m_inv)):
+        inverse = 1.0 / diagonal
+    if not np.all(np.isfinite(inverse)):
         raise ValueError(
             "1/mass overflows a float: a mass or the pitch inertia m_s r_y² is too small"
         )
-    a = np.zeros((8, 8))
-    a[:4, 4:] = np.eye(4)
-    a[4:, :4] = -m_inv @ mats.stiffness
-    a[4:, 4:] = -m_inv @ mats.damping
-    b = np.zeros((8, 4))
-    b[4:, :2] = m_inv @ mats.road_stiffness
-    b[4:, 2:] = m_inv @ mats.road_damping
+    n = diagonal.shape[0]
+    a = np.zeros((n, 8, 8))
+    a[:, :4, 4:] = np.eye(4)
+    a[:, 4:, :4] = -inverse[:, :, None] * mats.stiffness
+    a[:, 4:, 4:] = -inverse[:, :, None] * mats.damping
+    b = np.zeros((n, 8, 4))
+    b[:, 4:, :2] = inverse[:, :, None] * mats.road_stiffness
+    b[:, 4:, 2:] = inverse[:, :, None] * mats.road_damping
 
-    l_f, l_r = car.front_axle_to_cg_m, car.rear_axle_to_cg_m
-    f, r = car.front, car.rear
-    c = np.zeros((10, 8))
-    d = np.zeros((10, 4))
-    c[:4, :4] = np.eye(4)
-    c[4, :4] = [1.0, -l_f, -1.0, 0.0]
-    c[5, :4] = [1.0, l_r, 0.0, -1.0]
-    c[6, 2], c[6, 6] = -f.tire_rate_n_per_m, -f.tire_damping_n_s_per_m
-    d[6, 0], d[6, 2] = f.tire_rate_n_per_m, f.tire_damping_n_s_per_m
-    c[7, 3], c[7, 7] = -r.tire_rate_n_per_m, -r.tire_damping_n_s_per_m
-    d[7, 1], d[7, 3] = r.tire_rate_n_per_m, r.tire_damping_n_s_per_m
-    c[8:10] = a[4:6]
-    d[8:10] = b[4:6]
+    l_f = np.asarray(params["front_axle_to_cg_m"], dtype=np.float64) * np.ones(n)
+    l_r = np.asarray(params["rear_axle_to_cg_m"], dtype=np.float64) * np.ones(n)
+    k_tf, c_tf = mats.road_stiffness[:, 2, 0], mats.road_damping[:, 2, 0]
+    k_tr, c_tr = mats.road_stiffness[:, 3, 1], mats.road_damping[:, 3, 1]
+    c = np.zeros((n, 10, 8))
+    d = np.zeros((n, 10, 4))
+    c[:, :4, :4] = np.eye(4)
+    c[:, 4, 0], c[:, 4, 1], c[:, 4, 2] = 1.0, -l_f, -1.0
+    c[:, 5, 0], c[:, 5, 1], c[:, 5, 3] = 1.0, l_r, -1.0
+    c[:, 6, 2], c[:, 6, 6] = -k_tf, -c_tf
+    d[:, 6, 0], d[:, 6, 2] = k_tf, c_tf
+    c[:, 7, 3], c[:, 7, 7] = -k_tr, -c_tr
+    d[:, 7, 1], d[:, 7, 3] = k_tr, c_tr
+    c[:, 8:10] = a[:, 4:6]
+    d[:, 8:10] = b[:, 4:6]
     return a, b, c, d
 
 
@@ -502,14 +601,38 @@ def static_axle_loads_n(car: HalfCar, gravity_m_s2: float = GRAVITY_M_S2) -> tup
     "Quarter car model" (road holding, dynamic tire load).
     """
     positive("gravity_m_s2", gravity_m_s2)
-    length = car.wheelbase_m
-    front = (
-        car.sprung_mass_kg * car.rear_axle_to_cg_m / length + car.front.unsprung_mass_kg
-    ) * gravity_m_s2
-    rear = (
-        car.sprung_mass_kg * car.front_axle_to_cg_m / length + car.rear.unsprung_mass_kg
-    ) * gravity_m_s2
-    return float(front), float(rear)
+    front, rear = static_axle_loads_batch_n(half_car_arrays(car), gravity_m_s2)
+    return float(front[0]), float(rear[0])
+
+
+def static_axle_loads_batch_n(
+    params: Mapping[str, ArrayLike], gravity_m_s2: float = GRAVITY_M_S2
+) -> tuple[FloatArray, FloatArray]:
+    """The static axle loads of :func:`static_axle_loads_n` for N half cars [N].
+
+    Parameters
+    ----------
+    params : mapping of str to array_like, shape (N,)
+        The masses and CG distances of :data:`HALF_CAR_FIELDS`.
+    gravity_m_s2 : float
+        g [m/s²].
+
+    Returns
+    -------
+    front, rear : ndarray
+        (m_s l_r/L + m_uf) g and (m_s l_f/L + m_ur) g [N].
+
+    References
+    ----------
+    Wong §7.2 (static load per axle from the CG position); lecture slide "Pitch and bounce".
+    """
+    m_s = np.asarray(params["sprung_mass_kg"], dtype=np.float64)
+    l_f = np.asarray(params["front_axle_to_cg_m"], dtype=np.float64)
+    l_r = np.asarray(params["rear_axle_to_cg_m"], dtype=np.float64)
+    length = l_f + l_r
+    front = (m_s * l_r / length + np.asarray(params["front.unsprung_mass_kg"])) * gravity_m_s2
+    rear = (m_s * l_f / length + np.asarray(params["rear.unsprung_mass_kg"])) * gravity_m_s2
+    return np.asarray(front, dtype=np.float64), np.asarray(rear, dtype=np.float64)
 
 
 @dataclass(frozen=True)

@@ -73,6 +73,10 @@ class QuarterCar:
             object.__setattr__(self, field.name, check(field.name, getattr(self, field.name)))
 
 
+QUARTER_CAR_FIELDS: tuple[str, ...] = tuple(f.name for f in fields(QuarterCar))
+"""The fields of :class:`QuarterCar`, in the order of :func:`quarter_car_state_space_batch`."""
+
+
 @dataclass(frozen=True)
 class Mode:
     """One damped vibration mode.
@@ -502,24 +506,71 @@ def quarter_car_state_space(
     Lecture MECA0525, slide "Dynamic equations of the two dof system"; Wong, *Theory of Ground
     Vehicles*, section 7.2.
     """
-    m_s, m_us = car.sprung_mass_kg, car.unsprung_mass_kg
-    k_s, k_tr = car.spring_rate_n_per_m, car.tire_rate_n_per_m
-    c_sh, c_t = car.damping_n_s_per_m, car.tire_damping_n_s_per_m
-    body_accel = [-k_s / m_s, k_s / m_s, -c_sh / m_s, c_sh / m_s]
-    wheel_accel = [k_s / m_us, -(k_s + k_tr) / m_us, c_sh / m_us, -(c_sh + c_t) / m_us]
-    a = np.array([[0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0], body_accel, wheel_accel])
-    b = np.array([[0.0, 0.0], [0.0, 0.0], [0.0, 0.0], [k_tr / m_us, c_t / m_us]])
-    c = np.array(
-        [
-            [1.0, 0.0, 0.0, 0.0],
-            [0.0, 1.0, 0.0, 0.0],
-            [1.0, -1.0, 0.0, 0.0],
-            [0.0, 1.0, 0.0, 0.0],
-            [0.0, -k_tr, 0.0, -c_t],
-            body_accel,
-        ]
+    a, b, c, d = quarter_car_state_space_batch(
+        *(np.array([getattr(car, name)]) for name in QUARTER_CAR_FIELDS)
     )
-    d = np.array([[0.0, 0.0], [0.0, 0.0], [0.0, 0.0], [-1.0, 0.0], [k_tr, c_t], [0.0, 0.0]])
+    return a[0], b[0], c[0], d[0]
+
+
+def quarter_car_state_space_batch(
+    sprung_mass_kg: ArrayLike,
+    unsprung_mass_kg: ArrayLike,
+    spring_rate_n_per_m: ArrayLike,
+    tire_rate_n_per_m: ArrayLike,
+    damping_n_s_per_m: ArrayLike,
+    tire_damping_n_s_per_m: ArrayLike,
+) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
+    """The state-space model of :func:`quarter_car_state_space` for N quarter cars at once.
+
+    Parameters
+    ----------
+    sprung_mass_kg, unsprung_mass_kg, spring_rate_n_per_m, tire_rate_n_per_m, damping_n_s_per_m,
+    tire_damping_n_s_per_m : array_like, shape (N,)
+        The parameters of each car (the fields of :class:`QuarterCar`, checked by the caller).
+
+    Returns
+    -------
+    A : ndarray, shape (N, 4, 4)
+    B : ndarray, shape (N, 4, 2)
+    C : ndarray, shape (N, 6, 4)
+    D : ndarray, shape (N, 6, 2)
+
+    References
+    ----------
+    Lecture MECA0525, slide "Dynamic equations of the two dof system"; Wong §7.2.
+    """
+    m_s, m_us, k_s, k_tr, c_sh, c_t = np.broadcast_arrays(
+        *(
+            np.atleast_1d(np.asarray(v, dtype=np.float64))
+            for v in (
+                sprung_mass_kg,
+                unsprung_mass_kg,
+                spring_rate_n_per_m,
+                tire_rate_n_per_m,
+                damping_n_s_per_m,
+                tire_damping_n_s_per_m,
+            )
+        )
+    )
+    n = m_s.shape[0]
+    one = np.ones(n)
+    body_accel = np.stack([-k_s / m_s, k_s / m_s, -c_sh / m_s, c_sh / m_s], axis=-1)
+    wheel_accel = np.stack(
+        [k_s / m_us, -(k_s + k_tr) / m_us, c_sh / m_us, -(c_sh + c_t) / m_us], axis=-1
+    )
+    a = np.zeros((n, 4, 4))
+    a[:, 0, 2] = a[:, 1, 3] = 1.0
+    a[:, 2], a[:, 3] = body_accel, wheel_accel
+    b = np.zeros((n, 4, 2))
+    b[:, 3, 0], b[:, 3, 1] = k_tr / m_us, c_t / m_us
+    c = np.zeros((n, 6, 4))
+    c[:, 0, 0] = c[:, 1, 1] = c[:, 2, 0] = c[:, 3, 1] = one
+    c[:, 2, 1] = -one
+    c[:, 4, 1], c[:, 4, 3] = -k_tr, -c_t
+    c[:, 5] = body_accel
+    d = np.zeros((n, 6, 2))
+    d[:, 3, 0] = -one
+    d[:, 4, 0], d[:, 4, 1] = k_tr, c_t
     return a, b, c, d
 
 

@@ -17,37 +17,58 @@ References
 
 from __future__ import annotations
 
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Final, Literal
 
 import numpy as np
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 from scipy import optimize, stats
 
-from olley.physics._checks import non_negative, positive
+from olley.physics._checks import finite, finite_result, non_negative, positive
 from olley.physics.comfort import (
     ABSORBED_POWER_TOLERANCE_W,
+    FEET_PER_METRE,
     ThirdOctaveBands,
-    absorbed_power_from_psd_w,
+    absorbed_power_zpk,
     comfort_rating,
-    third_octave_bands,
-    weighting_gain,
+    covered_third_octaves,
+    weighting_zpk,
+    with_band_mean_squares,
 )
+from olley.physics.constants import GRAVITY_M_S2
 from olley.physics.grid import frequency_grid
 from olley.physics.half_car import (
+    HALF_CAR_FIELDS,
     HalfCar,
+    half_car_arrays,
     half_car_response,
-    half_car_state_space,
-    static_axle_loads_n,
+    half_car_state_space_batch,
+    static_axle_loads_batch_n,
 )
 from olley.physics.quarter_car import (
+    QUARTER_CAR_FIELDS,
     QuarterCar,
     quarter_car_response,
-    quarter_car_state_space,
-    static_tire_load_n,
+    quarter_car_state_space_batch,
 )
-from olley.physics.road_psd import DEFAULT_BAND_CYCLES_PER_M, RoadPsd, temporal_psd
+from olley.physics.road_psd import (
+    DEFAULT_BAND_CYCLES_PER_M,
+    RoadPsd,
+    spatial_psd_m3,
+    temporal_psd,
+)
+from olley.physics.spectral import (
+    PoleResidue,
+    delayed_cross_antiderivative,
+    over_s,
+    power_antiderivative,
+    state_space_pole_residue,
+    undamped_frequency_hz,
+    weighted,
+)
 
+ComplexArray = NDArray[np.complex128]
 FloatArray = NDArray[np.float64]
 
 DEFAULT_POINTS: Final[int] = 4000
@@ -55,9 +76,6 @@ DEFAULT_POINTS: Final[int] = 4000
 
 UNDAMPED_DAMPING_RATIO: Final[float] = 1e-9
 """A mode whose damping ratio is at most this is taken as undamped (its r.m.s. is unbounded)."""
-
-REFINEMENT_STEP: Final[float] = 0.1
-"""Step of the refinement grid at a resonance, in half-power half-bandwidths ζ f_n [-]."""
 
 REFINEMENT_REACH: Final[float] = 0.5
 """The refinement grid reaches ± this fraction of the damped frequency on each side [-]."""
@@ -302,70 +320,6 @@ def _band_grid(speed_m_s: float, band_cycles_per_m: tuple[float, float], points:
     return frequency_grid(n_min * speed_m_s, n_max * speed_m_s, points, "log")
 
 
-def _damped_poles(state_matrix: FloatArray) -> NDArray[np.complex128]:
-    """The poles λ (Im λ > 0) of a state matrix; UndampedModeError if one has ζ ≈ 0."""
-    poles = np.linalg.eigvals(state_matrix).astype(np.complex128)
-    scale = float(np.max(np.abs(poles)))
-    complex_poles = poles[poles.imag > 1e-12 * scale]
-    for lam in complex_poles:
-        if -lam.real <= UNDAMPED_DAMPING_RATIO * abs(lam):
-            raise UndampedModeError(abs(lam) / (2.0 * np.pi))
-    return complex_poles
-
-
-def integration_grid(
-    frequency_hz: FloatArray, poles: NDArray[np.complex128]
-) -> tuple[FloatArray, NDArray[np.intp]]:
-    """Return the log grid merged with a grid refined at each resonance, and where the log grid is.
-
-    Parameters
-    ----------
-    frequency_hz : ndarray
-        Increasing frequency grid [Hz] (the curves' log grid).
-    poles : ndarray of complex
-        Poles λ = −ζω_n + jω_d of the model (Im λ > 0) [rad/s].
-
-    Returns
-    -------
-    grid : ndarray
-        The merged increasing grid [Hz], within [f_0, f_end] of ``frequency_hz``.
-    index : ndarray of int
-        grid[index] == frequency_hz.
-
-    Notes
-    -----
-    Near a lightly damped pole, |H(f)|² ≈ A / ((f − f_d)² + b²) with f_d = ω_d/2π and the
-    half-power half-bandwidth b = ζω_n/2π = −Re λ/2π: a peak of width b that a log grid of
-    spacing Δf/f misses or overshoots as soon as b/f_d ≪ Δf/f (with no damping the integral
-    diverges). Around each pole the grid adds f = f_d + b sinh(t), t = −T, −T + 0.1, …, T,
-    T = asinh(0.5 f_d/b): a spacing of 0.1 b at the peak (the trapezoid's relative error on the
-    Lorentzian is then ~0.1²/12), growing by 10 % per point through the 1/(f − f_d)² tails out
-    to ±50 % of f_d, where the log grid takes over. The trapezoid rule on the merged grid then
-    converges independently of the log grid's number of points.
-
-    References
-    ----------
-    Newland, An Introduction to Random Vibrations, §7.2 (the mean square of a lightly damped
-    oscillator is governed by its half-power bandwidth); Press et al., Numerical Recipes, §4.1
-    (trapezoid rule error h² f''/12).
-    """
-    low, high = float(frequency_hz[0]), float(frequency_hz[-1])
-    parts = [frequency_hz]
-    for lam in poles:
-        f_d, b = lam.imag / (2.0 * np.pi), -lam.real / (2.0 * np.pi)
-        reach = float(np.arcsinh(REFINEMENT_REACH * f_d / b))
-        t = np.arange(-reach, reach + 0.5 * REFINEMENT_STEP, REFINEMENT_STEP)
-        local = f_d + b * np.sinh(t)
-        parts.append(local[(local > low) & (local < high)])
-    grid = np.unique(np.concatenate(parts))
-    index = np.searchsorted(grid, frequency_hz)
-    return grid, index
-
-
-def _rms(psd: FloatArray, frequency_hz: FloatArray) -> float:
-    return float(np.sqrt(np.trapezoid(psd, frequency_hz)))
-
-
 def quarter_car_random_response(
     car: QuarterCar,
     road: RoadPsd,
@@ -412,53 +366,48 @@ def quarter_car_random_response(
     Lecture "Road profile" (S(f) = S(n)/V); Wong §7.2, Fig 7.14; ISO 2631-1:1997 Annex A (Wk).
     """
     curve_f = _band_grid(speed_m_s, band_cycles_per_m, points)
-    f, on_curve = integration_grid(curve_f, _damped_poles(quarter_car_state_space(car)[0]))
-    s_road = temporal_psd(road, speed_m_s, f).psd_m2_s
-    h = quarter_car_response(car, f)
-    s_acc = np.abs(h.body_acceleration) ** 2 * s_road
-    s_travel = np.abs(h.suspension_travel) ** 2 * s_road
-    s_load = np.abs(h.dynamic_tire_load) ** 2 * s_road
-    weighted = _rms(weighting_gain("Wk", f) ** 2 * s_acc, f)
-    load_rms = _rms(s_load, f)
-    static = static_tire_load_n(car)
+    bands = covered_third_octaves(float(curve_f[0]), float(curve_f[-1]))
+    figures = quarter_car_random_figures(
+        {name: getattr(car, name) for name in QUARTER_CAR_FIELDS},
+        road,
+        speed_m_s,
+        band_cycles_per_m,
+        third_octave_hz=np.column_stack([bands.lower_hz, bands.upper_hz]),
+    )
+    s_road = temporal_psd(road, speed_m_s, curve_f).psd_m2_s
+    h = quarter_car_response(car, curve_f)
+    weighted = float(figures.weighted_body_acceleration_rms_m_s2[0])
+    assert figures.third_octave_mean_square is not None
     return QuarterCarRandomResponse(
         frequency_hz=curve_f,
-        road_psd_m2_s=s_road[on_curve],
-        body_acceleration_psd=s_acc[on_curve],
-        suspension_travel_psd=s_travel[on_curve],
-        dynamic_tire_load_psd=s_load[on_curve],
-        body_acceleration_rms_m_s2=_rms(s_acc, f),
+        road_psd_m2_s=s_road,
+        body_acceleration_psd=np.abs(h.body_acceleration) ** 2 * s_road,
+        suspension_travel_psd=np.abs(h.suspension_travel) ** 2 * s_road,
+        dynamic_tire_load_psd=np.abs(h.dynamic_tire_load) ** 2 * s_road,
+        body_acceleration_rms_m_s2=float(figures.body_acceleration_rms_m_s2[0]),
         weighted_body_acceleration_rms_m_s2=weighted,
-        suspension_travel_rms_m=_rms(s_travel, f),
-        dynamic_tire_load_rms_n=load_rms,
-        static_tire_load_n=static,
-        dynamic_to_static_load_ratio=load_rms / static,
-        lift_off_probability=lift_off_probability(load_rms, static),
+        suspension_travel_rms_m=float(figures.suspension_travel_rms_m[0]),
+        dynamic_tire_load_rms_n=float(figures.dynamic_tire_load_rms_n[0]),
+        static_tire_load_n=float(figures.static_tire_load_n[0]),
+        dynamic_to_static_load_ratio=float(figures.dynamic_to_static_load_ratio[0]),
+        lift_off_probability=float(figures.lift_off_probability[0]),
         comfort=comfort_rating(weighted),
-        absorbed_power_w=absorbed_power_from_psd_w(f, s_acc),
-        third_octave=third_octave_bands(f, s_acc),
+        absorbed_power_w=float(figures.absorbed_power_w[0]),
+        third_octave=with_band_mean_squares(bands, figures.third_octave_mean_square[0]),
     )
 
 
 def _axle(
-    travel: NDArray[np.complex128],
-    load: NDArray[np.complex128],
-    s_road: FloatArray,
-    f: FloatArray,
-    static: float,
-    on_curve: NDArray[np.intp],
+    figures: AxleRandomFigures, travel: ComplexArray, load: ComplexArray, s_road: FloatArray
 ) -> AxleRandomResponse:
-    s_travel = np.abs(travel) ** 2 * s_road
-    s_load = np.abs(load) ** 2 * s_road
-    load_rms = _rms(s_load, f)
     return AxleRandomResponse(
-        suspension_travel_psd=s_travel[on_curve],
-        dynamic_tire_load_psd=s_load[on_curve],
-        suspension_travel_rms_m=_rms(s_travel, f),
-        dynamic_tire_load_rms_n=load_rms,
-        static_tire_load_n=static,
-        dynamic_to_static_load_ratio=load_rms / static,
-        lift_off_probability=lift_off_probability(load_rms, static),
+        suspension_travel_psd=np.abs(travel) ** 2 * s_road,
+        dynamic_tire_load_psd=np.abs(load) ** 2 * s_road,
+        suspension_travel_rms_m=float(figures.suspension_travel_rms_m[0]),
+        dynamic_tire_load_rms_n=float(figures.dynamic_tire_load_rms_n[0]),
+        static_tire_load_n=float(figures.static_tire_load_n[0]),
+        dynamic_to_static_load_ratio=float(figures.dynamic_to_static_load_ratio[0]),
+        lift_off_probability=float(figures.lift_off_probability[0]),
     )
 
 
@@ -511,33 +460,32 @@ def half_car_random_response(
     Wong §7.2; ISO 2631-1:1997 Annex A.
     """
     curve_f = _band_grid(speed_m_s, band_cycles_per_m, points)
-    f, on_curve = integration_grid(curve_f, _damped_poles(half_car_state_space(car)[0]))
-    s_road = temporal_psd(road, speed_m_s, f).psd_m2_s
-    h = half_car_response(car, speed_m_s, f, seat_position_m=seat_position_m)
-    s_seat = np.abs(h.seat_acceleration) ** 2 * s_road
-    omega = 2.0 * np.pi * f
-    s_pitch_acc = np.abs(omega**2 * h.pitch) ** 2 * s_road
-    weighted = _rms(weighting_gain("Wk", f) ** 2 * s_seat, f)
-    static_front, static_rear = static_axle_loads_n(car)
-    front = _axle(
-        h.front_suspension_travel, h.front_dynamic_tire_load, s_road, f, static_front, on_curve
+    bands = covered_third_octaves(float(curve_f[0]), float(curve_f[-1]))
+    figures = half_car_random_figures(
+        half_car_arrays(car),
+        road,
+        speed_m_s,
+        seat_position_m,
+        band_cycles_per_m,
+        third_octave_hz=np.column_stack([bands.lower_hz, bands.upper_hz]),
     )
-    rear = _axle(
-        h.rear_suspension_travel, h.rear_dynamic_tire_load, s_road, f, static_rear, on_curve
-    )
+    s_road = temporal_psd(road, speed_m_s, curve_f).psd_m2_s
+    h = half_car_response(car, speed_m_s, curve_f, seat_position_m=seat_position_m)
+    weighted = float(figures.weighted_seat_acceleration_rms_m_s2[0])
+    assert figures.third_octave_mean_square is not None
     return HalfCarRandomResponse(
         frequency_hz=curve_f,
-        road_psd_m2_s=s_road[on_curve],
-        seat_acceleration_psd=s_seat[on_curve],
-        seat_acceleration_rms_m_s2=_rms(s_seat, f),
+        road_psd_m2_s=s_road,
+        seat_acceleration_psd=np.abs(h.seat_acceleration) ** 2 * s_road,
+        seat_acceleration_rms_m_s2=float(figures.seat_acceleration_rms_m_s2[0]),
         weighted_seat_acceleration_rms_m_s2=weighted,
-        pitch_acceleration_rms_rad_s2=_rms(s_pitch_acc, f),
-        front=front,
-        rear=rear,
+        pitch_acceleration_rms_rad_s2=float(figures.pitch_acceleration_rms_rad_s2[0]),
+        front=_axle(figures.front, h.front_suspension_travel, h.front_dynamic_tire_load, s_road),
+        rear=_axle(figures.rear, h.rear_suspension_travel, h.rear_dynamic_tire_load, s_road),
         comfort=comfort_rating(weighted),
-        absorbed_power_w=absorbed_power_from_psd_w(f, s_seat),
+        absorbed_power_w=float(figures.absorbed_power_w[0]),
         seat_position_m=float(seat_position_m),
-        third_octave=third_octave_bands(f, s_seat),
+        third_octave=with_band_mean_squares(bands, figures.third_octave_mean_square[0]),
     )
 
 
@@ -577,12 +525,44 @@ def absorbed_power_at_speed_w(
     ----------
     Pradko & Lee (1966); lecture "Absorbed power"; see :mod:`olley.physics.comfort`.
     """
+    positive("speed_m_s", speed_m_s)
+    return float(absorbed_power_at_speeds_w(car, road, [speed_m_s], band_cycles_per_m)[0])
+
+
+def absorbed_power_at_speeds_w(
+    car: QuarterCar | HalfCar,
+    road: RoadPsd,
+    speeds_m_s: ArrayLike,
+    band_cycles_per_m: tuple[float, float] = DEFAULT_BAND_CYCLES_PER_M,
+) -> FloatArray:
+    """Return :func:`absorbed_power_at_speed_w` at several speeds at once [W].
+
+    Parameters
+    ----------
+    car : QuarterCar | HalfCar
+        The vehicle (quarter car: body acceleration; half car: seat at the CG).
+    road : RoadPsd
+        Road PSD.
+    speeds_m_s : array_like
+        Speeds V [m/s], > 0.
+    band_cycles_per_m : (float, float)
+        Spatial-frequency band [cycle/m].
+
+    Returns
+    -------
+    ndarray
+        The absorbed power at each speed [W].
+
+    References
+    ----------
+    Pradko & Lee (1966); lecture "Absorbed power"; :func:`quarter_car_random_figures`.
+    """
+    speeds = np.atleast_1d(np.asarray(speeds_m_s, dtype=np.float64))
     if isinstance(car, QuarterCar):
-        return quarter_car_random_response(
-            car, road, speed_m_s, band_cycles_per_m, points=1500
-        ).absorbed_power_w
-    return half_car_random_response(
-        car, road, speed_m_s, band_cycles_per_m=band_cycles_per_m, points=1500
+        values = {name: getattr(car, name) for name in QUARTER_CAR_FIELDS}
+        return quarter_car_random_figures(values, road, speeds, band_cycles_per_m).absorbed_power_w
+    return half_car_random_figures(
+        half_car_arrays(car), road, speeds, band_cycles_per_m=band_cycles_per_m
     ).absorbed_power_w
 
 
@@ -690,12 +670,508 @@ def ride_limiting_speed(
                 return float(root)
         return None
 
+    def excesses(speeds: list[float]) -> list[float]:
+        power = absorbed_power_at_speeds_w(car, road, speeds, band_cycles_per_m)
+        return [float(p) - tolerance_w for p in power]
+
     speeds = _speed_grid(low, high)
-    values = [excess(v) for v in speeds]
+    values = excesses(speeds)
     if values[0] < 0:
         speed = lowest_crossing(speeds, values)
         return result(speed, "above" if speed is None else "within")
     # P ≥ 6 W at the low end already: search from the floor up to the low end
     below = [*_speed_grid(floor_m_s, low)[:-1], speeds[0]]
-    below_values = [*(excess(v) for v in below[:-1]), values[0]]
+    below_values = [*excesses(below[:-1]), values[0]]
     return result(lowest_crossing(below, below_values), "below")
+
+
+# --------------------------------------------------------------------------------------------
+# Batched random response: many designs at once, exact band integrals (issue 12)
+# --------------------------------------------------------------------------------------------
+
+EXACT_EXPONENTS: Final[tuple[float, ...]] = (0.0, 2.0)
+"""Road PSD slopes p (S ∝ n^−p) integrated in closed form; other slopes use the quadrature."""
+
+CHUNK_DESIGNS: Final[int] = 4096
+"""Designs computed together; larger batches run slower here (they leave the cache)."""
+
+QUADRATURE_LOG_POINTS: Final[int] = 600
+"""Log-grid points of the quadrature used for the other slopes, per design."""
+
+QUADRATURE_POINTS_PER_POLE: Final[int] = 121
+"""Points of the sinh grid at each resonance of the quadrature (spacing ≤ 0.12 half-power
+half-bandwidths for ζ ≥ 0.001)."""
+
+
+@dataclass(frozen=True)
+class QuarterCarRandomFigures:
+    """The random-response figures of N quarter cars, one array entry per design.
+
+    Attributes
+    ----------
+    body_acceleration_rms_m_s2, weighted_body_acceleration_rms_m_s2 : ndarray
+        Unweighted and Wk-weighted r.m.s. body acceleration [m/s²].
+    suspension_travel_rms_m : ndarray
+        [m].
+    dynamic_tire_load_rms_n, static_tire_load_n : ndarray
+        [N].
+    dynamic_to_static_load_ratio, lift_off_probability : ndarray
+        [-].
+    absorbed_power_w : ndarray
+        [W].
+    third_octave_mean_square : ndarray, shape (N, B), or None
+        Mean-square body acceleration in each third-octave band asked for [(m/s²)²].
+    """
+
+    body_acceleration_rms_m_s2: FloatArray
+    weighted_body_acceleration_rms_m_s2: FloatArray
+    suspension_travel_rms_m: FloatArray
+    dynamic_tire_load_rms_n: FloatArray
+    static_tire_load_n: FloatArray
+    dynamic_to_static_load_ratio: FloatArray
+    lift_off_probability: FloatArray
+    absorbed_power_w: FloatArray
+    third_octave_mean_square: FloatArray | None = None
+
+
+@dataclass(frozen=True)
+class AxleRandomFigures:
+    """Road-holding figures of one axle of N half cars (see :class:`AxleRandomResponse`)."""
+
+    suspension_travel_rms_m: FloatArray
+    dynamic_tire_load_rms_n: FloatArray
+    static_tire_load_n: FloatArray
+    dynamic_to_static_load_ratio: FloatArray
+    lift_off_probability: FloatArray
+
+
+@dataclass(frozen=True)
+class HalfCarRandomFigures:
+    """The random-response figures of N half cars, one array entry per design.
+
+    Attributes
+    ----------
+    seat_acceleration_rms_m_s2, weighted_seat_acceleration_rms_m_s2 : ndarray
+        [m/s²].
+    pitch_acceleration_rms_rad_s2 : ndarray
+        [rad/s²].
+    absorbed_power_w : ndarray
+        [W].
+    front, rear : AxleRandomFigures
+        Road holding per axle.
+    third_octave_mean_square : ndarray, shape (N, B), or None
+        Mean-square seat acceleration per third-octave band asked for [(m/s²)²].
+    """
+
+    seat_acceleration_rms_m_s2: FloatArray
+    weighted_seat_acceleration_rms_m_s2: FloatArray
+    pitch_acceleration_rms_rad_s2: FloatArray
+    absorbed_power_w: FloatArray
+    front: AxleRandomFigures
+    rear: AxleRandomFigures
+    third_octave_mean_square: FloatArray | None = None
+
+
+@dataclass(frozen=True)
+class _Segment:
+    """Part of the band where S(f) df = coef ω^−p dω (ω = 2πf) [m²/Hz · Hz]."""
+
+    low_rad_s: FloatArray
+    high_rad_s: FloatArray
+    exponent: float
+    coefficient: FloatArray
+
+
+def _segments(
+    road: RoadPsd, speed_m_s: FloatArray, band_cycles_per_m: tuple[float, float]
+) -> list[_Segment]:
+    """The band [n_min V, n_max V] cut where the road's slope changes (cut-off, n0).
+
+    S(n) = c n^−p on a segment gives S(f) = S(n)/V = c V^{p−1} f^{−p}, hence
+    S(f) df = c V^{p−1} (2π)^{p−1} ω^{−p} dω (lecture "Road profile", S(f) = S(n)/V, f = nV).
+    """
+    n_min, n_max = band_cycles_per_m
+    p2 = road.p1 if road.p2 is None else road.p2
+    n0, cutoff = road.n0_cycles_per_m, road.cutoff_cycles_per_m
+    pieces: list[tuple[float, float, float, float]] = []  # n_lo, n_hi, p, c (S = c n^-p)
+    lowest = n_min
+    if cutoff is not None and cutoff > n_min:
+        flat = float(spatial_psd_m3(road, np.array([cutoff]))[0])
+        pieces.append((n_min, min(cutoff, n_max), 0.0, flat))
+        lowest = cutoff
+    if lowest < min(n0, n_max):
+        pieces.append((lowest, min(n0, n_max), road.p1, road.g_m3 * n0**road.p1))
+    if max(lowest, n0) < n_max:
+        pieces.append((max(lowest, n0), n_max, p2, road.g_m3 * n0**p2))
+    merged: list[tuple[float, float, float, float]] = []
+    for piece in pieces:  # one segment where the slope and the law go on (ISO 8608 at n0)
+        if merged and merged[-1][2:] == piece[2:] and merged[-1][1] == piece[0]:
+            merged[-1] = (merged[-1][0], piece[1], piece[2], piece[3])
+        else:
+            merged.append(piece)
+    two_pi = 2.0 * np.pi
+    return [
+        _Segment(
+            low_rad_s=two_pi * lo * speed_m_s,
+            high_rad_s=two_pi * hi * speed_m_s,
+            exponent=p,
+            coefficient=c * speed_m_s ** (p - 1.0) * two_pi ** (p - 1.0),
+        )
+        for lo, hi, p, c in merged
+        if hi > lo
+    ]
+
+
+def _quadrature_antiderivative(
+    integrand: Callable[[FloatArray], FloatArray],
+    poles: ComplexArray,
+    low: FloatArray,
+    high: FloatArray,
+    points: FloatArray,
+) -> FloatArray:
+    """∫_low^x integrand dω at x = ``points`` (N, E), by the trapezoid rule per design on a log
+    grid merged with a sinh grid at each pole (spacing ~0.1 half-power half-bandwidth at the
+    peak, reaching ±50 % of the damped frequency) and the points; ``integrand`` maps ω (N, F)
+    to (N, *outputs, F)."""
+    base = low[:, None] * (high / low)[:, None] ** np.linspace(0.0, 1.0, QUADRATURE_LOG_POINTS)
+    omega_d = np.abs(poles.imag)
+    width = np.maximum(-poles.real, 1e-300)
+    reach = np.arcsinh(REFINEMENT_REACH * np.maximum(omega_d, width) / width)
+    t = np.linspace(-1.0, 1.0, QUADRATURE_POINTS_PER_POLE)
+    local = omega_d[..., None] + width[..., None] * np.sinh(reach[..., None] * t)
+    grid = np.concatenate([base, local.reshape(local.shape[0], -1), points], axis=1)
+    grid = np.clip(grid, low[:, None], high[:, None])
+    order = np.argsort(grid, axis=1, kind="stable")
+    omega = np.take_along_axis(grid, order, axis=1)
+    values = integrand(omega)  # (N, *outputs, F)
+    steps = np.diff(omega, axis=1).reshape(omega.shape[0], *(1,) * (values.ndim - 2), -1)
+    cumulative = np.concatenate(
+        [
+            np.zeros((*values.shape[:-1], 1)),
+            np.cumsum(0.5 * (values[..., 1:] + values[..., :-1]) * steps, axis=-1),
+        ],
+        axis=-1,
+    )
+    position = np.empty_like(order)
+    np.put_along_axis(position, order, np.arange(grid.shape[1])[None, :], axis=1)
+    wanted = position[:, -points.shape[1] :]
+    wanted = np.broadcast_to(
+        wanted.reshape(wanted.shape[0], *(1,) * (values.ndim - 2), -1),
+        (*values.shape[:-1], wanted.shape[1]),
+    )
+    at: FloatArray = np.take_along_axis(cumulative, wanted, axis=-1)
+    return at
+
+
+def _segment_power(
+    front: PoleResidue,
+    rear: PoleResidue | None,
+    tau_s: FloatArray | None,
+    segment: _Segment,
+    points: FloatArray,
+) -> FloatArray:
+    """∫^x |G_f + G_r e^{−jωτ}|² ω^−p dω at x = points (N, E) clipped to the segment, for each
+    output: an array (N, *outputs, E), up to a constant per design and output."""
+    x = np.clip(points, segment.low_rad_s[:, None], segment.high_rad_s[:, None])
+    p = segment.exponent
+    if p in EXACT_EXPONENTS:
+        gf = front if p == 0.0 else over_s(front)
+        total = power_antiderivative(gf, x)
+        if rear is not None and tau_s is not None:
+            gr = rear if p == 0.0 else over_s(rear)
+            total = (
+                total + power_antiderivative(gr, x) + delayed_cross_antiderivative(gf, gr, tau_s, x)
+            )
+        return total
+
+    def integrand(omega: FloatArray) -> FloatArray:
+        h = front.at(1j * omega)
+        if rear is not None and tau_s is not None:
+            h = h + rear.at(1j * omega) * front.expanded(np.exp(-1j * omega * tau_s[:, None]))
+        value: FloatArray = np.abs(h) ** 2 * front.expanded(omega**-p)
+        return value
+
+    return _quadrature_antiderivative(
+        integrand, front.poles, segment.low_rad_s, segment.high_rad_s, x
+    )
+
+
+def _mean_squares(
+    front: PoleResidue,
+    rear: PoleResidue | None,
+    tau_s: FloatArray | None,
+    segments: list[_Segment],
+    bands_rad_s: FloatArray | None,
+) -> tuple[FloatArray, FloatArray | None]:
+    """Mean squares (N, *outputs) over the whole band, and (N, *outputs, B) over each [lower,
+    upper] of ``bands_rad_s`` (B, 2)."""
+    n = front.poles.shape[0]
+    total = np.zeros(front.direct.shape)
+    b = 0 if bands_rad_s is None else bands_rad_s.shape[0]
+    in_bands = np.zeros((*front.direct.shape, b))
+    for segment in segments:
+        points = np.column_stack([segment.low_rad_s, segment.high_rad_s])
+        if bands_rad_s is not None:
+            edges = np.broadcast_to(bands_rad_s.T.reshape(1, -1), (n, 2 * b))
+            points = np.concatenate([points, edges], axis=1)
+        f = _segment_power(front, rear, tau_s, segment, points)
+        coefficient = segment.coefficient.reshape(n, *(1,) * len(front.outputs))
+        total += coefficient * (f[..., 1] - f[..., 0])
+        in_bands += coefficient[..., None] * (f[..., 2 + b :] - f[..., 2 : 2 + b])
+    return np.maximum(total, 0.0), None if bands_rad_s is None else np.maximum(in_bands, 0.0)
+
+
+def _in_chunks(
+    compute: Callable[[dict[str, FloatArray], FloatArray], tuple[FloatArray, FloatArray | None]],
+    arrays: dict[str, FloatArray],
+    speed: FloatArray,
+) -> tuple[FloatArray, FloatArray | None]:
+    """``compute`` on slices of :data:`CHUNK_DESIGNS` designs, the results joined: the arrays of
+    a slice stay in the processor's cache, where one pass over 10⁵ designs would not."""
+    n = speed.shape[0]
+    parts = [
+        compute(
+            {k: v[i : i + CHUNK_DESIGNS] for k, v in arrays.items()}, speed[i : i + CHUNK_DESIGNS]
+        )
+        for i in range(0, n, CHUNK_DESIGNS)
+    ]
+    totals = np.concatenate([total for total, _ in parts], axis=0)
+    bands = [band for _, band in parts]
+    joined = None if bands[0] is None else np.concatenate([b for b in bands if b is not None])
+    return totals, joined
+
+
+def _checked(
+    values: Mapping[str, ArrayLike], names: tuple[str, ...], speed_m_s: ArrayLike
+) -> tuple[dict[str, FloatArray], FloatArray]:
+    """The arrays of ``values`` and the speeds broadcast to one shape (N,), each checked as its
+    field asks."""
+    *arrays, speed = np.broadcast_arrays(
+        *(np.atleast_1d(np.asarray(values[name], dtype=np.float64)) for name in names),
+        np.atleast_1d(np.asarray(speed_m_s, dtype=np.float64)),
+    )
+    if not (np.all(np.isfinite(speed)) and np.all(speed > 0)):
+        raise ValueError("speed_m_s must be finite and > 0")
+    checked: dict[str, FloatArray] = {}
+    for name, array in zip(names, arrays, strict=True):
+        if array.ndim != 1:
+            raise ValueError(f"{name} must be a number or a 1-D array")
+        leaf = name.rsplit(".", 1)[-1]
+        low_ok = array >= 0.0 if leaf.startswith(("damping", "tire_damping")) else array > 0.0
+        if not (np.all(np.isfinite(array)) and np.all(low_ok)):
+            bound = ">= 0" if leaf.startswith(("damping", "tire_damping")) else "> 0"
+            raise ValueError(f"{name} must be finite and {bound}")
+        checked[name] = np.array(array)
+    return checked, np.array(speed)
+
+
+def _band(band_cycles_per_m: tuple[float, float]) -> tuple[float, float]:
+    n_min, n_max = (float(v) for v in band_cycles_per_m)
+    if not (np.isfinite(n_min) and np.isfinite(n_max) and 0 < n_min < n_max):
+        raise ValueError("need 0 < n_min < n_max for the spatial-frequency band")
+    return n_min, n_max
+
+
+def _refuse_undamped(poles: ComplexArray) -> None:
+    frequency = undamped_frequency_hz(poles, UNDAMPED_DAMPING_RATIO)
+    undamped = np.flatnonzero(np.isfinite(frequency))
+    if undamped.size:
+        raise UndampedModeError(float(frequency[undamped[0]]))
+
+
+def _third_octave_rad_s(third_octave_hz: ArrayLike | None) -> FloatArray | None:
+    if third_octave_hz is None:
+        return None
+    bands = np.asarray(third_octave_hz, dtype=np.float64).reshape(-1, 2)
+    return 2.0 * np.pi * bands
+
+
+def _lift_off(load_rms: FloatArray, static: FloatArray) -> FloatArray:
+    with np.errstate(divide="ignore"):
+        probability = stats.norm.cdf(-static / load_rms)
+    result: FloatArray = np.where(load_rms > 0, probability, 0.0)
+    return result
+
+
+@finite_result("the quarter cars' random response")
+def quarter_car_random_figures(
+    vehicles: Mapping[str, ArrayLike],
+    road: RoadPsd,
+    speed_m_s: ArrayLike,
+    band_cycles_per_m: tuple[float, float] = DEFAULT_BAND_CYCLES_PER_M,
+    third_octave_hz: ArrayLike | None = None,
+) -> QuarterCarRandomFigures:
+    """Return the random-response figures of N quarter cars at once.
+
+    Parameters
+    ----------
+    vehicles : mapping of str to array_like
+        Each field of :class:`~olley.physics.quarter_car.QuarterCar` (:data:`QUARTER_CAR_FIELDS`),
+        a number or an array of N values (broadcast together).
+    road : RoadPsd
+        Road PSD model.
+    speed_m_s : array_like
+        V [m/s], > 0: one speed or one per design.
+    band_cycles_per_m : (float, float)
+        Spatial-frequency band [cycle/m], default 0.01–10.
+    third_octave_hz : array_like, shape (B, 2), optional
+        Bands [lower, upper] [Hz] in which to give the mean-square body acceleration too.
+
+    Returns
+    -------
+    QuarterCarRandomFigures
+        Arrays of N values.
+
+    Raises
+    ------
+    UndampedModeError
+        If a design has a mode without damping (its r.m.s. values are unbounded).
+    ValueError
+        If a value is out of its range.
+
+    Notes
+    -----
+    σ_y² = ∫ |H_y(f)|² S(f) df over f = nV, n in the band, and a_w² and P with H_y weighted by Wk
+    and by the absorbed-power filter (ISO 2631-1 Annex A; Pradko & Lee). Each H_y is written in
+    pole–residue form from the state-space model (:mod:`olley.physics.spectral`), and the
+    integral over each part of the band where S(f) ∝ f^−p has a closed form for p = 0 and p = 2
+    (ISO 8608's w = 2; a cut-off's flat part): no frequency grid, exact to round-off. Other slopes
+    use the trapezoid rule on a log grid merged with a sinh grid at each resonance.
+
+    References
+    ----------
+    Lecture "Road profile" (S(f) = S(n)/V) and "Comfort and road holding"; Wong §7.2, Fig 7.14;
+    ISO 2631-1:1997 Annex A; Newland ch. 7 and Appendix 1.
+    """
+    arrays, speed = _checked(vehicles, QUARTER_CAR_FIELDS, speed_m_s)
+    band = _band(band_cycles_per_m)
+    bands_rad_s = _third_octave_rad_s(third_octave_hz)
+
+    def chunk(part: dict[str, FloatArray], v: FloatArray) -> tuple[FloatArray, FloatArray | None]:
+        a, b, c, d = quarter_car_state_space_batch(*(part[name] for name in QUARTER_CAR_FIELDS))
+        rows = [2, 4, 5]  # suspension travel, dynamic tire load, body acceleration
+        g = state_space_pole_residue(
+            a, b[:, :, :1], b[:, :, 1:], c[:, rows], d[:, rows, :1], d[:, rows, 1:]
+        )[:, 0]
+        _refuse_undamped(g.poles)
+        # outputs: travel, load, acceleration, its Wk- and absorbed-power-weighted forms
+        g = weighted(g, 2, [weighting_zpk("Wk"), absorbed_power_zpk()])
+        return _mean_squares(g, None, None, _segments(road, v, band), bands_rad_s)
+
+    mean_square, bands = _in_chunks(chunk, arrays, speed)
+    weighted_ms = mean_square[:, 3]
+    power = FEET_PER_METRE**2 * mean_square[:, 4]
+    load_rms = np.sqrt(mean_square[:, 1])
+    static = (arrays["sprung_mass_kg"] + arrays["unsprung_mass_kg"]) * GRAVITY_M_S2
+    return QuarterCarRandomFigures(
+        body_acceleration_rms_m_s2=np.sqrt(mean_square[:, 2]),
+        weighted_body_acceleration_rms_m_s2=np.sqrt(weighted_ms),
+        suspension_travel_rms_m=np.sqrt(mean_square[:, 0]),
+        dynamic_tire_load_rms_n=load_rms,
+        static_tire_load_n=static,
+        dynamic_to_static_load_ratio=load_rms / static,
+        lift_off_probability=_lift_off(load_rms, static),
+        absorbed_power_w=power,
+        third_octave_mean_square=None if bands is None else bands[:, 2],
+    )
+
+
+@finite_result("the half cars' random response")
+def half_car_random_figures(
+    vehicles: Mapping[str, ArrayLike],
+    road: RoadPsd,
+    speed_m_s: ArrayLike,
+    seat_position_m: float = 0.0,
+    band_cycles_per_m: tuple[float, float] = DEFAULT_BAND_CYCLES_PER_M,
+    third_octave_hz: ArrayLike | None = None,
+) -> HalfCarRandomFigures:
+    """Return the random-response figures of N half cars at once, the rear wheel following the
+    front one on the same track.
+
+    Parameters
+    ----------
+    vehicles : mapping of str to array_like
+        Each name of :data:`~olley.physics.half_car.HALF_CAR_FIELDS` ("sprung_mass_kg",
+        "front.spring_rate_n_per_m", ...), a number or an array of N values.
+    road : RoadPsd
+        Road PSD model (same track under both wheels).
+    speed_m_s : array_like
+        V [m/s], > 0: one speed or one per design.
+    seat_position_m : float
+        Seat position from the CG, positive forward [m].
+    band_cycles_per_m : (float, float)
+        Spatial-frequency band [cycle/m], default 0.01–10.
+    third_octave_hz : array_like, shape (B, 2), optional
+        Bands [lower, upper] [Hz] in which to give the mean-square seat acceleration too.
+
+    Returns
+    -------
+    HalfCarRandomFigures
+        Arrays of N values.
+
+    Raises
+    ------
+    UndampedModeError
+        If a design has a mode without damping.
+    ValueError
+        If a value is out of its range.
+
+    Notes
+    -----
+    The rear input is the front one delayed by τ = L/V, so S_y = |H_f + H_r e^{−jωτ}|² S(f): the
+    two direct terms integrate as for the quarter car, and the cross term 2 Re(H_f H̄_r e^{jωτ})
+    to exponential integrals (:func:`olley.physics.spectral.delayed_cross_antiderivative`),
+    exact for p = 0 and p = 2 like the quarter car's (see :func:`quarter_car_random_figures`).
+
+    References
+    ----------
+    Lecture "wheelbase filtering" (Δt = L/V); Newland ch. 7 (response to correlated inputs) and
+    Appendix 1; Wong §7.2; ISO 2631-1:1997 Annex A.
+    """
+    arrays, speed = _checked(vehicles, HALF_CAR_FIELDS, speed_m_s)
+    x = finite("seat_position_m", seat_position_m)
+    band = _band(band_cycles_per_m)
+    bands_rad_s = _third_octave_rad_s(third_octave_hz)
+    filters = [weighting_zpk("Wk"), absorbed_power_zpk()]
+
+    def chunk(part: dict[str, FloatArray], v: FloatArray) -> tuple[FloatArray, FloatArray | None]:
+        a, b, c, d = half_car_state_space_batch(part)
+        seat_c = c[:, 8] - x * c[:, 9]
+        seat_d = d[:, 8] - x * d[:, 9]
+        # outputs: seat acceleration, pitch acceleration, travel f/r, dynamic tire load f/r
+        c_out = np.concatenate([seat_c[:, None], c[:, [9, 4, 5, 6, 7]]], axis=1)
+        d_out = np.concatenate([seat_d[:, None], d[:, [9, 4, 5, 6, 7]]], axis=1)
+        # inputs: (z0f, ż0f) and (z0r, ż0r)
+        g = state_space_pole_residue(
+            a, b[:, :, [0, 1]], b[:, :, [2, 3]], c_out, d_out[:, :, [0, 1]], d_out[:, :, [2, 3]]
+        )
+        _refuse_undamped(g.poles)
+        tau = (part["front_axle_to_cg_m"] + part["rear_axle_to_cg_m"]) / v
+        # and the seat acceleration weighted by Wk and by the absorbed-power filter
+        front, rear = weighted(g[:, 0], 0, filters), weighted(g[:, 1], 0, filters)
+        return _mean_squares(front, rear, tau, _segments(road, v, band), bands_rad_s)
+
+    mean_square, bands = _in_chunks(chunk, arrays, speed)
+    weighted_ms = mean_square[:, 6]
+    power = FEET_PER_METRE**2 * mean_square[:, 7]
+    static_front, static_rear = static_axle_loads_batch_n(arrays)
+
+    def axle(travel: int, load: int, static: FloatArray) -> AxleRandomFigures:
+        load_rms = np.sqrt(mean_square[:, load])
+        return AxleRandomFigures(
+            suspension_travel_rms_m=np.sqrt(mean_square[:, travel]),
+            dynamic_tire_load_rms_n=load_rms,
+            static_tire_load_n=static,
+            dynamic_to_static_load_ratio=load_rms / static,
+            lift_off_probability=_lift_off(load_rms, static),
+        )
+
+    return HalfCarRandomFigures(
+        seat_acceleration_rms_m_s2=np.sqrt(mean_square[:, 0]),
+        weighted_seat_acceleration_rms_m_s2=np.sqrt(weighted_ms),
+        pitch_acceleration_rms_rad_s2=np.sqrt(mean_square[:, 1]),
+        absorbed_power_w=power,
+        front=axle(2, 4, static_front),
+        rear=axle(3, 5, static_rear),
+        third_octave_mean_square=None if bands is None else bands[:, 0],
+    )

@@ -51,3 +51,54 @@ NOMINAL_CENTRES_HZ: Final[tuple[float, ...]] = (
     8.0, 10.0, 12.5, 16.0, 20.0, 25.0, 31.5, 40.0, 50.0, 63.0, 80.0,
 )  # fmt: skip
 """The nominal names of the same bands (IEC 61260 Annex E)."""
+
+QuarterCarFigure = Literal[
+    "body_acceleration_rms_m_s2",
+    "weighted_body_acceleration_rms_m_s2",
+    "suspension_travel_rms_m",
+    "dynamic_tire_load_rms_n",
+    "static_tire_load_n",
+    "dynamic_to_static_load_ratio",
+    "lift_off_probability",
+    "absorbed_power_w",
+]
+"""A figure of the quarter car's random response, one value per design of a sweep."""
+QUARTER_CAR_FIGURES: Final[tuple[QuarterCarFigure, ...]] = get_args(QuarterCarFigure)
+
+HalfCarFigure = Literal[
+    "seat_acceleration_rms_m_s2",
+    "weighted_seat_acceleration_rms_m_s2",
+    "pitch_acceleration_rms_rad_s2",
+    "absorbed_power_w",
+    "suspension_travel_rms_m",
+    "dynamic_to_static_load_ratio",
+    "lift_off_probability",
+    "front.suspension_travel_rms_m",
+    "front.dynamic_tire_load_rms_n",
+    "front.static_tire_load_n",
+    "front.dynamic_to_static_load_ratio",
+    "front.lift_off_probability",
+    "rear.suspension_travel_rms_m",
+    "rear.dynamic_tire_load_rms_n",
+    "rear.static_tire_load_n",
+    "rear.dynamic_to_static_load_ratio",
+    "rear.lift_off_probability",
+]
+"""A figure of the half car's random response: per axle ("front.suspension_travel_rms_m"), and
+the worse axle's travel, load ratio and lift-off probability without a prefix."""
+HALF_CAR_FIGURES: Final[tuple[HalfCarFigure, ...]] = get_args(HalfCarFigure)
+
+ROAD_CLASS_PARAMETER: Final[str] = "road_class"
+"""The name of a swept ISO 8608 class in a sweep's parameters."""
+
+SPEED_PARAMETER: Final[str] = "speed_m_s"
+"""The name of a swept speed in a sweep's parameters."""
+
+MAX_FOREGROUND_DESIGNS: Final[int] = 100_000
+"""Largest sweep answered in the request itself; a larger one needs ``"run": "background"``."""
+
+MAX_BACKGROUND_DESIGNS: Final[int] = 2_000_000
+"""Largest sweep of a background job (its answer holds ~20 numbers per design)."""
+
+MAX_SWEEP_VALUES: Final[int] = 100_000
+"""Largest number of values of one swept parameter."""

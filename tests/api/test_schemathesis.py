@@ -13,16 +13,20 @@ no deadline, slow-generation health checks off.
 
 from __future__ import annotations
 
+import tempfile
 import warnings
 
 import schemathesis
 from hypothesis import HealthCheck, settings
+from olley.api.config import Settings
 from olley.api.main import create_app
 from schemathesis.specs.openapi.checks import positive_data_acceptance
 
 with warnings.catch_warnings():
     warnings.simplefilter("ignore")
-    schema = schemathesis.openapi.from_asgi("/api/v1/openapi.json", create_app())
+    # background sweeps in the API's own process, in a directory of their own
+    _settings = Settings(sweep_engine="local", jobs_dir=tempfile.mkdtemp(prefix="olley-jobs-"))
+    schema = schemathesis.openapi.from_asgi("/api/v1/openapi.json", create_app(_settings))
 
 
 @schema.parametrize()

@@ -6,6 +6,8 @@ import time, so tests pass their own settings instead of setting environment var
 
 from __future__ import annotations
 
+from typing import Literal
+
 from olley_shared.vocabulary import MAX_SIMULATION_SAMPLES
 from pydantic import Field
 from pydantic_settings import BaseSettings, SettingsConfigDict
@@ -44,4 +46,35 @@ class Settings(BaseSettings):
     cors_allow_origins: list[str] = Field(
         default_factory=list,
         description='Origins allowed by CORS, e.g. ["http://localhost:8080"]; empty: no CORS.',
+    )
+    jobs_dir: str = Field(
+        default="",
+        description="Directory of the background sweep jobs, shared by every API worker (and "
+        "every machine that serves the same jobs); empty: olley-jobs in the system's temporary "
+        "directory.",
+    )
+    sweep_engine: Literal["dask", "local"] = Field(
+        default="dask",
+        description='What computes a background sweep: "dask" (chunks of designs as tasks on a '
+        "Dask cluster: an embedded LocalCluster started on first use, or dask_scheduler's) or "
+        '"local" (in the API process, one chunk after the other).',
+    )
+    dask_scheduler: str = Field(
+        default="",
+        description="Address of an existing Dask scheduler, e.g. tcp://10.0.0.5:8786; empty: an "
+        "embedded LocalCluster.",
+    )
+    dask_workers: int = Field(
+        default=0,
+        ge=0,
+        le=1024,
+        description="Worker processes of the embedded LocalCluster (one thread each); 0: one per "
+        "core.",
+    )
+    sweep_chunk_designs: int = Field(
+        default=50_000,
+        ge=1,
+        le=1_000_000,
+        description="Designs per task of a background sweep: the job's progress advances by "
+        "chunks.",
     )

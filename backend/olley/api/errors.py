@@ -34,6 +34,7 @@ from olley_shared.schemas.common import bounds_text
 from pydantic import BaseModel, ValidationError
 from pydantic.fields import FieldInfo
 from starlette.exceptions import HTTPException as StarletteHTTPException
+from starlette.routing import Match
 
 Loc = Sequence[str | int]
 
@@ -88,6 +89,10 @@ class InputError(Exception):
         self.loc = tuple(loc)
         self.message = message
         self.error_type = error_type
+
+    def __reduce__(self) -> tuple[type[InputError], tuple[Loc, str, str]]:
+        # picklable with its location, so it crosses from a Dask worker's task intact
+        return (InputError, (self.loc, self.message, self.error_type))
 
 
 def _unwrap(annotation: Any) -> Any:
@@ -396,14 +401,28 @@ async def _http_error(request: Request, exc: Exception) -> JSONResponse:
             content={"detail": [error_item(error, message)], "message": message},
         )
     message = str(exc.detail)
+    headers = dict(exc.headers or {})
+    if exc.status_code == 405:  # every method of the path, not only the first route's
+        headers["Allow"] = ", ".join(_allowed_methods(request))
     return JSONResponse(
         status_code=exc.status_code,
         content={
             "detail": [{"type": "http_error", "loc": [], "msg": message, "input": None}],
             "message": message,
         },
-        headers=exc.headers,
+        headers=headers,
     )
+
+
+def _allowed_methods(request: Request) -> list[str]:
+    """The methods of every route whose path matches the request's (Starlette's 405 names only
+    the first route's, and ``GET`` and ``DELETE /jobs/{id}`` are two routes)."""
+    methods: set[str] = set()
+    for route in request.app.routes:
+        match, _ = route.matches({**request.scope, "method": "__none__"})
+        if match != Match.NONE:
+            methods.update(getattr(route, "methods", None) or ())
+    return sorted(methods)
 
 
 def install_error_handlers(app: FastAPI) -> None:

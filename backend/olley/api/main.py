@@ -24,11 +24,13 @@ from olley.api.routes import (
     comfort,
     half_car,
     health,
+    jobs,
     pitch_bounce,
     presets,
     quarter_car,
     random_response,
     road,
+    sweep,
     tire,
     wheelbase,
 )
@@ -46,6 +48,8 @@ ROUTERS: list[APIRouter] = [
     tire.router,
     comfort.router,
     random_response.router,
+    sweep.router,
+    jobs.router,
 ]
 """The router registry: one router per capability, mounted under /api/v1 in this order."""
 

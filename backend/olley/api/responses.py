@@ -93,6 +93,16 @@ def json_response(model: BaseModel, status_code: int = 200) -> Response:
     return Response(content=json_bytes(model), status_code=status_code, media_type=JSON)
 
 
+def raw_json_response(content: Any, status_code: int = 200) -> Response:
+    """A JSON answer of plain data (dicts, lists, numbers; numpy arrays too), by orjson, for the
+    answers too large to build as a model first (a sweep's lists of N values)."""
+    return Response(
+        content=orjson.dumps(content, option=orjson.OPT_SERIALIZE_NUMPY),
+        status_code=status_code,
+        media_type=JSON,
+    )
+
+
 def _cells(column: Sequence[Any]) -> list[str]:
     """The CSV cells of one column: numbers in shortest round-trip form, booleans 1/0,
     None or non-finite as empty cells."""

@@ -21,4 +21,5 @@ tire_nonuniformity  imbalance, radial force harmonics from runout, critical spee
 comfort             Janeway, ISO 2631-1 Wk/Wd, a_w, VDV, ISO 2631 (1978), absorbed power
 spectral            exact band integrals of rational spectra (pole–residue form), batched
 random_response     quarter and half car on a road PSD, one or many designs; ride-limiting speed
+sweeps              design grids, the comfort–road-holding Pareto front, the best design, optimum
 """

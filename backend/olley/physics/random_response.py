@@ -116,6 +116,11 @@ class UndampedModeError(ValueError):
         )
         self.frequency_hz = frequency_hz
 
+    def __reduce__(self) -> tuple[type[UndampedModeError], tuple[float]]:
+        # rebuilt from the frequency (the default would pass the message), so the error crosses
+        # process boundaries (a Dask worker's task) intact
+        return (UndampedModeError, (self.frequency_hz,))
+
 
 @dataclass(frozen=True)
 class QuarterCarRandomResponse:

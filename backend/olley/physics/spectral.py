@@ -157,7 +157,14 @@ def state_space_pole_residue(
     c_ = np.asarray(c, dtype=np.float64)
     lam, v = np.linalg.eig(a_)
     lam = lam.astype(np.complex128)
-    w = np.linalg.inv(v)
+    try:
+        w = np.linalg.inv(v)
+    except np.linalg.LinAlgError:
+        raise ValueError(
+            "a state matrix has a repeated eigenvalue without a full set of eigenvectors "
+            "(defective): the modal form does not exist for these values; move one of them a "
+            "little"
+        ) from None
     cv = c_ @ v  # (N, O, n)
     wb = w @ b0_ + lam[:, :, None] * (w @ b1_)  # (N, n, I)
     residues = cv[:, :, None, :] * np.swapaxes(wb, 1, 2)[:, None, :, :]  # (N, O, I, n)

@@ -16,25 +16,14 @@ MAX_RESPONSE_POINTS = 10_000
 """Largest number of points of the log frequency grid of the PSD curves."""
 
 
-class RandomBand(ApiModel):
-    """The band and grid of a random response: what ``/quarter-car/random-response``,
-    ``/half-car/random-response`` and the report's ``random`` share."""
+class SpatialBand(ApiModel):
+    """The spatial-frequency band of a random response or a sweep."""
 
     n_min_cycles_per_m: float = quantity(
         "Lowest spatial frequency integrated", "cycle/m", default=0.01, gt=0.0, le=100.0
     )
     n_max_cycles_per_m: float = quantity(
         "Highest spatial frequency integrated", "cycle/m", default=10.0, gt=0.0, le=100.0
-    )
-    points: int = Field(
-        default=2000,
-        ge=16,
-        le=MAX_RESPONSE_POINTS,
-        strict=True,
-        description=f"Points of the log frequency grid of the PSD curves [-]; 16 to "
-        f"{MAX_RESPONSE_POINTS}. Default 2000. The r.m.s. values do not depend on it: the "
-        "integrals add a grid refined at each resonance.",
-        json_schema_extra={"unit": "-"},
     )
 
     @model_validator(mode="after")
@@ -45,6 +34,22 @@ class RandomBand(ApiModel):
                 f"cycle/m (got {self.n_max_cycles_per_m:g} cycle/m)"
             )
         return self
+
+
+class RandomBand(SpatialBand):
+    """The band and grid of a random response: what ``/quarter-car/random-response``,
+    ``/half-car/random-response`` and the report's ``random`` share."""
+
+    points: int = Field(
+        default=2000,
+        ge=16,
+        le=MAX_RESPONSE_POINTS,
+        strict=True,
+        description=f"Points of the log frequency grid of the PSD curves [-]; 16 to "
+        f"{MAX_RESPONSE_POINTS}. Default 2000. The r.m.s. values do not depend on it: they are "
+        "exact integrals over the band.",
+        json_schema_extra={"unit": "-"},
+    )
 
 
 class _RandomBase(RandomBand):

@@ -1,0 +1,227 @@
+"""The answers of ``POST /quarter-car/sweep`` and ``POST /half-car/sweep`` (issue 12).
+
+A sweep request becomes a grid of designs and one evaluation of the batched random response
+(:mod:`olley.physics.sweeps`); the answer holds one list per figure, the Pareto front, the feasible
+designs, the best design and the continuous optimum. The same functions serve the foreground
+request and the background job (:mod:`olley.api.jobs`), which evaluates the grid in chunks.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from typing import Any, cast
+
+import numpy as np
+from numpy.typing import NDArray
+from olley_shared.schemas.sweep import HalfCarSweepRequest, QuarterCarSweepRequest, SweepParameters
+from olley_shared.vocabulary import (
+    HALF_CAR_FIGURES,
+    QUARTER_CAR_FIGURES,
+    ROAD_CLASS_PARAMETER,
+    ROAD_CLASSES,
+    SPEED_PARAMETER,
+)
+
+from olley.api import convert
+from olley.api.errors import InputError
+from olley.api.responses import csv_text
+from olley.physics import random_response as core_random
+from olley.physics import sweeps as core_sweeps
+from olley.physics.road_psd import RoadPsd
+
+FloatArray = NDArray[np.float64]
+SweepRequest = QuarterCarSweepRequest | HalfCarSweepRequest
+
+
+@dataclass(frozen=True)
+class SweepPlan:
+    """A sweep request in the core's terms.
+
+    Attributes
+    ----------
+    kind : {"quarter_car", "half_car"}
+        The model.
+    base : dict of str to float
+        Every vehicle field (dotted for the half car's axles) and ``speed_m_s``.
+    parameters : dict of str to list of float
+        The swept parameters (``road_class`` as indices 0..7).
+    evaluate : callable
+        Designs → figures, each road class on its own road.
+    figures : tuple of str
+        The figures of the answer, in order.
+    comfort, objective : str
+        The Pareto front's comfort figure; the figure the best design and the optimum minimise.
+    limits : dict of str to (min, max)
+        The constraints.
+    optimise : bool
+        Whether to search the continuous optimum.
+    """
+
+    kind: str
+    base: dict[str, float]
+    parameters: dict[str, list[float]]
+    evaluate: core_sweeps.Evaluate
+    figures: tuple[str, ...]
+    comfort: str
+    objective: str
+    limits: dict[str, tuple[float | None, float | None]]
+    optimise: bool
+
+    @property
+    def count(self) -> int:
+        """Number of designs."""
+        return core_sweeps.grid_size([len(v) for v in self.parameters.values()])
+
+
+def _flat_vehicle(vehicle: Any, prefix: str = "") -> dict[str, float]:
+    values: dict[str, float] = {}
+    for key in type(vehicle).model_fields:
+        value = getattr(vehicle, key)
+        if hasattr(type(value), "model_fields"):
+            values.update(_flat_vehicle(value, f"{prefix}{key}."))
+        else:
+            values[f"{prefix}{key}"] = float(value)
+    return values
+
+
+def plan(body: SweepRequest) -> SweepPlan:
+    """The core's view of a sweep request."""
+    road = convert.psd_model(body.road)
+    band = (body.n_min_cycles_per_m, body.n_max_cycles_per_m)
+    base = {**_flat_vehicle(body.vehicle), SPEED_PARAMETER: float(body.speed_m_s)}
+    swept = cast(SweepParameters, body.parameters).swept()
+    parameters: dict[str, list[float]] = {
+        name: (
+            [float(ROAD_CLASSES.index(v)) for v in values]
+            if name == ROAD_CLASS_PARAMETER
+            else [float(v) for v in values]
+        )
+        for name, values in swept.items()
+    }
+    limits: dict[str, tuple[float | None, float | None]] = {
+        str(name): (bounds.min, bounds.max) for name, bounds in body.constraints.items()
+    }
+    names: tuple[str, ...]
+    if isinstance(body, QuarterCarSweepRequest):
+        kind, names = "quarter_car", QUARTER_CAR_FIGURES
+
+        def figures_of(designs: Mapping[str, FloatArray], r: RoadPsd) -> core_sweeps.Figures:
+            return core_sweeps.quarter_car_figures(designs, r, band)
+
+    else:
+        kind, names, seat = "half_car", HALF_CAR_FIGURES, body.seat_position_m
+
+        def figures_of(designs: Mapping[str, FloatArray], r: RoadPsd) -> core_sweeps.Figures:
+            return core_sweeps.half_car_figures(designs, r, band, seat)
+
+    return SweepPlan(
+        kind=kind,
+        base=base,
+        parameters=parameters,
+        evaluate=_refusing(core_sweeps.by_road_class(figures_of, road), swept),
+        figures=tuple(names),
+        comfort=core_sweeps.COMFORT_FIGURE[kind],
+        objective=str(body.objective),
+        limits=limits,
+        optimise=body.optimize,
+    )
+
+
+def _refusing(evaluate: core_sweeps.Evaluate, swept: Mapping[str, Any]) -> core_sweeps.Evaluate:
+    """``evaluate``, with an undamped design answered as a 422 that names the damping field."""
+
+    def wrapped(designs: Mapping[str, FloatArray]) -> dict[str, FloatArray]:
+        try:
+            return evaluate(designs)
+        except core_random.UndampedModeError as error:
+            damping = [name for name in swept if "damping" in name]
+            loc = ("body", "parameters", damping[0]) if damping else ("body", "vehicle")
+            raise InputError(
+                loc, f"{error} (at least one design of the grid has an undamped mode)"
+            ) from None
+
+    return wrapped
+
+
+def run(sweep: SweepPlan) -> core_sweeps.SweepResult:
+    """Evaluate the whole grid in process."""
+    return core_sweeps.run_sweep(
+        sweep.evaluate,
+        sweep.base,
+        sweep.parameters,
+        sweep.comfort,
+        sweep.objective,
+        sweep.limits,
+        sweep.optimise,
+    )
+
+
+def _design_values(name: str, values: Sequence[float]) -> list[Any]:
+    if name == ROAD_CLASS_PARAMETER:
+        return [ROAD_CLASSES[round(v)] for v in values]
+    return [float(v) for v in values]
+
+
+def _finite(values: FloatArray, name: str) -> list[float]:
+    if not np.all(np.isfinite(values)):
+        raise ValueError(
+            f"{name}: not representable in double precision for some designs; use less extreme "
+            "values"
+        )
+    return [float(v) for v in values.tolist()]
+
+
+def answer(figures: Sequence[str], result: core_sweeps.SweepResult) -> dict[str, Any]:
+    """The JSON answer (a dict keyed by the public names, documented by the response model)."""
+    designs = {
+        name: _design_values(name, values.tolist()) for name, values in result.designs.items()
+    }
+    count = len(result.figures[figures[0]])
+    out: dict[str, Any] = {"count": count, "designs": designs}
+    for name in figures:
+        out[name] = _finite(result.figures[name], name)
+    out["pareto_front"] = result.pareto_front
+    out["feasible"] = None if result.feasible is None else result.feasible.tolist()
+    out["feasible_pareto_front"] = result.feasible_pareto_front
+    out["best"] = (
+        None
+        if result.best is None
+        else {
+            "index": result.best,
+            "design": {name: values[result.best] for name, values in designs.items()},
+            "figures": {name: out[name][result.best] for name in figures},
+        }
+    )
+    optimum = result.optimum
+    out["optimum"] = (
+        None
+        if optimum is None
+        else {
+            "design": {
+                name: _design_values(name, [optimum.design[name]])[0] for name in result.designs
+            },
+            "figures": {name: float(optimum.figures[name]) for name in figures},
+            "feasible": optimum.feasible,
+            "success": optimum.success,
+            "message": optimum.message,
+            "iterations": optimum.iterations,
+        }
+    )
+    return out
+
+
+def csv_answer(figures: Sequence[str], result: core_sweeps.SweepResult) -> str:
+    """One row per design: the swept parameters, every figure, on the Pareto front (1/0), and
+    feasible (1/0) when the request has constraints."""
+    columns: dict[str, Sequence[Any]] = {
+        name: _design_values(name, values.tolist()) for name, values in result.designs.items()
+    }
+    for name in figures:
+        columns[name] = _finite(result.figures[name], name)
+    on_front = np.zeros(len(result.figures[figures[0]]), dtype=bool)
+    on_front[result.pareto_front] = True
+    columns["pareto_front"] = on_front.tolist()
+    if result.feasible is not None:
+        columns["feasible"] = result.feasible.tolist()
+    return csv_text(columns)

@@ -44,6 +44,9 @@ def _log_config() -> dict[str, object]:
 def _api(args: argparse.Namespace) -> int:
     import uvicorn
 
+    if args.dask_scheduler:  # every worker's Settings() reads it
+        os.environ["OLLEY_DASK_SCHEDULER"] = args.dask_scheduler
+
     # An import string of the app's factory: with several workers each process builds its app.
     uvicorn.run(
         "olley.api.main:create_app",
@@ -157,6 +160,14 @@ def build_parser() -> argparse.ArgumentParser:
         "--port", type=int, default=int(os.environ.get("OLLEY_API_PORT", DEFAULT_API_PORT))
     )
     _add_workers_option(api, "--workers")
+    api.add_argument(
+        "--dask-scheduler",
+        default="",
+        metavar="ADDRESS",
+        help="Dask scheduler for background sweeps, e.g. tcp://10.0.0.5:8786 (default "
+        "$OLLEY_DASK_SCHEDULER; none: an embedded LocalCluster, started on the first background "
+        "sweep)",
+    )
     api.add_argument("--log-level", default="info")
     api.set_defaults(func=_api)
 

@@ -29,6 +29,7 @@ from olley_shared.vocabulary import QUARTER_CAR_PARAMETERS, QuarterCarParameter
 from olley.physics._checks import finite_result, frequencies_hz, non_negative, positive
 from olley.physics.constants import GRAVITY_M_S2
 from olley.physics.sdof import series_rate_n_per_m
+from olley.physics.spectral import PoleResidue
 
 ComplexArray = NDArray[np.complex128]
 FloatArray = NDArray[np.float64]
@@ -601,3 +602,98 @@ def static_tire_load_n(car: QuarterCar, gravity_m_s2: float = GRAVITY_M_S2) -> f
     """
     positive("gravity_m_s2", gravity_m_s2)
     return (car.sprung_mass_kg + car.unsprung_mass_kg) * gravity_m_s2
+
+
+def quarter_car_pole_residue(
+    sprung_mass_kg: FloatArray,
+    unsprung_mass_kg: FloatArray,
+    spring_rate_n_per_m: FloatArray,
+    tire_rate_n_per_m: FloatArray,
+    damping_n_s_per_m: FloatArray,
+    tire_damping_n_s_per_m: FloatArray,
+) -> PoleResidue:
+    """The responses of N quarter cars to a road displacement, in pole–residue form.
+
+    Parameters
+    ----------
+    sprung_mass_kg, unsprung_mass_kg, spring_rate_n_per_m, tire_rate_n_per_m, damping_n_s_per_m,
+    tire_damping_n_s_per_m : ndarray, shape (N,)
+        The cars (checked by the caller).
+
+    Returns
+    -------
+    PoleResidue
+        Outputs (suspension travel [m], dynamic tire load [N], body acceleration [m/s²]) per metre
+        of road, on the four roots of the characteristic polynomial.
+
+    Notes
+    -----
+    From the equations of motion (module docstring), with M = m_s + m_us::
+
+        D(s)   = m_s m_us s⁴ + (m_s (c_sh + c_t) + m_us c_sh) s³
+                 + (m_s (k_s + k_tr) + m_us k_s + c_sh c_t) s² + (c_sh k_tr + k_s c_t) s + k_s k_tr
+        travel = −m_s s² (c_t s + k_tr) / D
+        load   = s² (c_t s + k_tr)(m_s m_us s² + M (c_sh s + k_s)) / D
+        accel  = s² (c_sh s + k_s)(c_t s + k_tr) / D
+
+    The poles are the roots of D (eigenvalues of its companion matrix), the residues N(p)/D'(p),
+    and the polynomial part (the load's slope c_t and the acceleration's c_sh c_t/(m_s m_us))
+    comes from the leading coefficients. Half the work of the general modal form
+    (:func:`olley.physics.spectral.state_space_pole_residue`, which gives the same functions).
+
+    References
+    ----------
+    Lecture slide "Dynamic equations of the two dof system"; Wong §7.2 (Fig 7.6); Newland,
+    Appendix 1 (residues N(p)/D'(p) of simple poles).
+    """
+    m_s, m_us = sprung_mass_kg, unsprung_mass_kg
+    k_s, k_tr = spring_rate_n_per_m, tire_rate_n_per_m
+    c_sh, c_t = damping_n_s_per_m, tire_damping_n_s_per_m
+    total = m_s + m_us
+    d = np.stack(
+        [
+            m_s * m_us,
+            m_s * (c_sh + c_t) + m_us * c_sh,
+            m_s * (k_s + k_tr) + m_us * k_s + c_sh * c_t,
+            c_sh * k_tr + k_s * c_t,
+            k_s * k_tr,
+        ],
+        axis=-1,
+    )
+    n = d.shape[0]
+    companion = np.zeros((n, 4, 4))
+    companion[:, 1:, :3] = np.eye(3)
+    companion[:, :, 3] = -d[:, :0:-1] / d[:, :1]  # monic: s⁴ = −(d1 s³ + ... + d4)/d0
+    poles = np.linalg.eigvals(companion).astype(np.complex128)  # (N, 4)
+    zero = np.zeros(n)
+    numerators = np.stack(  # (N, 3 outputs, 6 coefficients of s⁵ ... s⁰)
+        [
+            np.stack([zero, zero, -m_s * c_t, -m_s * k_tr, zero, zero], axis=-1),
+            np.stack(
+                [
+                    c_t * m_s * m_us,
+                    c_t * total * c_sh + k_tr * m_s * m_us,
+                    c_t * total * k_s + k_tr * total * c_sh,
+                    k_tr * total * k_s,
+                    zero,
+                    zero,
+                ],
+                axis=-1,
+            ),
+            np.stack([zero, c_sh * c_t, c_sh * k_tr + k_s * c_t, k_s * k_tr, zero, zero], axis=-1),
+        ],
+        axis=1,
+    )
+    powers = poles[:, :, None] ** np.arange(5, -1, -1)  # (N, 4, 6)
+    at_poles = np.einsum("noc,nkc->nok", numerators, powers)  # N_o(p_k)
+    derivative = d[:, None, :4] * np.array([4.0, 3.0, 2.0, 1.0]) * powers[:, :, 2:]
+    residues = at_poles / np.sum(derivative, axis=-1)[:, None, :]
+    # polynomial part: N = (q1 s + q0) D + R
+    q1 = numerators[:, :, 0] / d[:, None, 0]
+    q0 = (numerators[:, :, 1] - q1 * d[:, None, 1]) / d[:, None, 0]
+    return PoleResidue(
+        poles=poles,
+        residues=residues.astype(np.complex128),
+        direct=q0.astype(np.complex128),
+        slope=q1.astype(np.complex128),
+    )

@@ -49,8 +49,8 @@ from olley.physics.half_car import (
 from olley.physics.quarter_car import (
     QUARTER_CAR_FIELDS,
     QuarterCar,
+    quarter_car_pole_residue,
     quarter_car_response,
-    quarter_car_state_space_batch,
 )
 from olley.physics.road_psd import (
     DEFAULT_BAND_CYCLES_PER_M,
@@ -844,12 +844,17 @@ def _quadrature_antiderivative(
     reach = np.arcsinh(REFINEMENT_REACH * np.maximum(omega_d, width) / width)
     t = np.linspace(-1.0, 1.0, QUADRATURE_POINTS_PER_POLE)
     local = omega_d[..., None] + width[..., None] * np.sinh(reach[..., None] * t)
-    grid = np.concatenate([base, local.reshape(local.shape[0], -1), points], axis=1)
-    grid = np.clip(grid, low[:, None], high[:, None])
-    order = np.argsort(grid, axis=1, kind="stable")
-    omega = np.take_along_axis(grid, order, axis=1)
-    values = integrand(omega)  # (N, *outputs, F)
-    steps = np.diff(omega, axis=1).reshape(omega.shape[0], *(1,) * (values.ndim - 2), -1)
+    grid = np.sort(
+        np.clip(
+            np.concatenate([base, local.reshape(local.shape[0], -1)], axis=1),
+            low[:, None],
+            high[:, None],
+        ),
+        axis=1,
+    )
+    values = integrand(grid)  # (N, *outputs, F)
+    extra = (1,) * (values.ndim - 2)
+    steps = np.diff(grid, axis=1).reshape(grid.shape[0], *extra, -1)
     cumulative = np.concatenate(
         [
             np.zeros((*values.shape[:-1], 1)),
@@ -857,14 +862,24 @@ def _quadrature_antiderivative(
         ],
         axis=-1,
     )
-    position = np.empty_like(order)
-    np.put_along_axis(position, order, np.arange(grid.shape[1])[None, :], axis=1)
-    wanted = position[:, -points.shape[1] :]
-    wanted = np.broadcast_to(
-        wanted.reshape(wanted.shape[0], *(1,) * (values.ndim - 2), -1),
-        (*values.shape[:-1], wanted.shape[1]),
-    )
-    at: FloatArray = np.take_along_axis(cumulative, wanted, axis=-1)
+    # each point's interval, by one search over the rows laid end to end (row i shifted by i·L)
+    n, f = grid.shape
+    span = float(np.max(high) * 4.0 + 1.0)
+    shift = span * np.arange(n)[:, None]
+    x = np.clip(points, low[:, None], high[:, None])
+    flat = np.searchsorted((grid + shift).ravel(), (x + shift).ravel(), side="right")
+    i = np.clip(flat.reshape(x.shape) - 1 - f * np.arange(n)[:, None], 0, f - 2)
+    g0 = np.take_along_axis(grid, i, axis=1)
+    g1 = np.take_along_axis(grid, i + 1, axis=1)
+    t = np.where(g1 > g0, (x - g0) / np.where(g1 > g0, g1 - g0, 1.0), 0.0)
+    index = np.broadcast_to(i.reshape(n, *extra, -1), (*values.shape[:-1], i.shape[1]))
+    v0 = np.take_along_axis(values, index, axis=-1)
+    v1 = np.take_along_axis(values, index + 1, axis=-1)
+    c0 = np.take_along_axis(cumulative, index, axis=-1)
+    h = (x - g0).reshape(n, *extra, -1)
+    tt = t.reshape(n, *extra, -1)
+    # the trapezoid from the interval's start to x, the integrand linear in between
+    at: FloatArray = c0 + h * (v0 + 0.5 * tt * (v1 - v0))
     return at
 
 
@@ -1053,11 +1068,8 @@ def quarter_car_random_figures(
     bands_rad_s = _third_octave_rad_s(third_octave_hz)
 
     def chunk(part: dict[str, FloatArray], v: FloatArray) -> tuple[FloatArray, FloatArray | None]:
-        a, b, c, d = quarter_car_state_space_batch(*(part[name] for name in QUARTER_CAR_FIELDS))
-        rows = [2, 4, 5]  # suspension travel, dynamic tire load, body acceleration
-        g = state_space_pole_residue(
-            a, b[:, :, :1], b[:, :, 1:], c[:, rows], d[:, rows, :1], d[:, rows, 1:]
-        )[:, 0]
+        # suspension travel, dynamic tire load, body acceleration
+        g = quarter_car_pole_residue(*(part[name] for name in QUARTER_CAR_FIELDS))
         _refuse_undamped(g.poles)
         # outputs: travel, load, acceleration, its Wk- and absorbed-power-weighted forms
         g = weighted(g, 2, [weighting_zpk("Wk"), absorbed_power_zpk()])

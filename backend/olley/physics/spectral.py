@@ -76,22 +76,38 @@ class PoleResidue:
     residues: ComplexArray
     direct: ComplexArray
     slope: ComplexArray
-    pair_inverse: ComplexArray | None = field(default=None, repr=False, compare=False)
-    """1/(p_k + p̄_l), shape (N, K, K), when already known (it depends on the poles only)."""
+    fixed_poles: ComplexArray | None = field(default=None, repr=False, compare=False)
+    """The last M poles when they are the same for every model (a weighting's): the pair matrix
+    1/(p_k + p̄_l) then has a block shared by all models."""
 
-    def pairs(self) -> ComplexArray:
-        """The matrix 1/(p_k + p̄_l) of shape (N, K, K), Hermitian (computed once per poles)."""
-        if self.pair_inverse is not None:
-            return self.pair_inverse
-        inverse = 1.0 / (self.poles[:, :, None] + np.conj(self.poles)[:, None, :])
-        object.__setattr__(self, "pair_inverse", inverse)
-        return inverse
+    def times_pairs(self, r: ComplexArray) -> ComplexArray:
+        """r @ P for r of shape (N, O, K) and the pair matrix P_kl = 1/(p_k + p̄_l) (Hermitian:
+        conj(r @ P)_k = Σ_l r̄_l P_kl), by blocks when the last poles are fixed."""
+        fixed = 0 if self.fixed_poles is None else self.fixed_poles.size
+        k = self.poles.shape[1] - fixed
+        own = self.poles[:, :k]
+        pairs = 1.0 / (own[:, :, None] + np.conj(own)[:, None, :])  # (N, K, K)
+        if not fixed:
+            product: ComplexArray = np.matmul(r, pairs)
+            return product
+        assert self.fixed_poles is not None
+        mu = self.fixed_poles
+        cross = 1.0 / (own[:, :, None] + np.conj(mu)[None, None, :])  # P_km, (N, K, M)
+        fixed_pairs = 1.0 / (mu[:, None] + np.conj(mu)[None, :])  # (M, M), one for all
+        rc, rm = r[..., :k], r[..., k:]
+        out = np.empty_like(r)
+        # column l of the design poles: Σ_k r_k P_kl + Σ_m r_m P_ml, P_ml = conj(P_lm)
+        out[..., :k] = np.matmul(rc, pairs) + np.matmul(rm, np.conj(np.swapaxes(cross, 1, 2)))
+        out[..., k:] = np.matmul(rc, cross) + (rm.reshape(-1, fixed) @ fixed_pairs).reshape(
+            rm.shape
+        )
+        return out
 
     def __getitem__(self, index: int | tuple[int | slice, ...]) -> PoleResidue:
         """The outputs at ``index`` of the output axes (every model kept)."""
         key = (slice(None), *(index if isinstance(index, tuple) else (index,)))
         return PoleResidue(
-            self.poles, self.residues[key], self.direct[key], self.slope[key], self.pair_inverse
+            self.poles, self.residues[key], self.direct[key], self.slope[key], self.fixed_poles
         )
 
     @property
@@ -195,7 +211,7 @@ def over_s(g: PoleResidue) -> PoleResidue:
     scale = np.sum(np.abs(scaled), axis=-1) + np.abs(g.direct)
     if np.any(np.abs(at_zero) > ZERO_AT_ORIGIN_RTOL * scale):
         raise ValueError("G(0) ≠ 0: G(s)/s has a pole at s = 0")
-    return PoleResidue(g.poles, scaled, g.slope.copy(), np.zeros_like(g.slope), g.pair_inverse)
+    return PoleResidue(g.poles, scaled, g.slope.copy(), np.zeros_like(g.slope), g.fixed_poles)
 
 
 def zpk_pole_residue(
@@ -285,25 +301,13 @@ def weighted(
         start += mu.size
     mu_all = np.concatenate(mus)
     poles = np.concatenate([g.poles, np.broadcast_to(mu_all, (n, mu_all.size))], axis=-1)
-    # the pair matrix in blocks: G's own (shared with G), G × W, and W's own (the same for all)
-    cross = 1.0 / (g.poles[:, :, None] + np.conj(mu_all)[None, None, :])  # (N, K, M)
-    own = np.broadcast_to(
-        1.0 / (mu_all[:, None] + np.conj(mu_all)[None, :]), (n, mu_all.size, mu_all.size)
-    )
-    pairs = np.concatenate(
-        [
-            np.concatenate([g.pairs(), cross], axis=2),
-            np.concatenate([np.conj(np.swapaxes(cross, 1, 2)), own], axis=2),
-        ],
-        axis=1,
-    )
     zeros = np.zeros((n, len(parts)), dtype=np.complex128)
     return PoleResidue(
         poles=poles,
         residues=residues,
         direct=np.concatenate([g.direct, zeros], axis=1),
         slope=np.concatenate([g.slope, zeros], axis=1),
-        pair_inverse=pairs,
+        fixed_poles=mu_all if g.fixed_poles is None else np.concatenate([g.fixed_poles, mu_all]),
     )
 
 
@@ -322,30 +326,39 @@ def _flat(g: PoleResidue, values: ComplexArray) -> ComplexArray:
 
 
 def power_antiderivative(g: PoleResidue, omega_rad_s: ArrayLike) -> FloatArray:
-    """Return F(ω) with dF/dω = |G(jω)|², at ω of shape (..., E) broadcast against the batch.
+    """Return F(ω) with dF/dω = |G(jω)|², at ω of shape (N, E), for each output: (N, *out, E).
 
     Notes
     -----
-    G(jω) conj G(jω) = |d|² + 2 Re Σ_k β_k/(jω − p_k) with β_k = r_k (d̄ + c_k) and
-    c_k = −Σ_l r̄_l/(p_k + p̄_l); ∫ dω/(jω − p) = −j Log(jω − p), continuous in ω because
-    Re(jω − p) = −Re p > 0. Hence F(ω) = |d|² ω + 2 Re Σ_k −j β_k Log(jω − p_k), and
-    ∫_a^b |G|² dω = F(b) − F(a) exactly.
+    With G = d + e s + Σ_k r_k/(s − p_k), on s = jω (partial fractions of G(s) G(−s))::
+
+        |G|² = |e|² ω² − 2 Im(d̄ e) ω + |d|² − 2 Re(ē Σ_k r_k) + 2 Re Σ_k β_k/(jω − p_k)
+        β_k = r_k (d̄ − ē p_k + c_k),   c_k = −Σ_l r̄_l/(p_k + p̄_l)
+
+    and ∫ dω/(jω − p) = −j Log(jω − p), continuous in ω because Re(jω − p) = −Re p > 0, so
+    ∫_a^b |G|² dω = F(b) − F(a) exactly. (A slope e, the tire damper's c_t s in the tire load,
+    is integrable over a finite band only.)
 
     References
     ----------
     Newland, Appendix 1 (mean square of a rational spectrum by partial fractions).
     """
-    if np.any(g.slope != 0):
-        raise ValueError("|G|² grows without bound when G has a slope term")
     omega = np.asarray(omega_rad_s, dtype=np.float64)  # (N, E)
-    inverse = g.pairs()  # (N, K, K)
     r = _flat(g, g.residues)  # (N, O, K)
-    c = -np.matmul(np.conj(r), np.swapaxes(inverse, 1, 2))  # c_k = −Σ_l r̄_l/(p_k + p̄_l)
+    c = -np.conj(g.times_pairs(r))  # c_k = −Σ_l r̄_l/(p_k + p̄_l)
     d = g.direct.reshape(g.direct.shape[0], -1)  # (N, O)
-    beta = r * (np.conj(d)[..., None] + c)
+    e = g.slope.reshape(g.slope.shape[0], -1)
+    beta = r * (np.conj(d)[..., None] - np.conj(e)[..., None] * g.poles[:, None, :] + c)
     logs = _log(1j * omega[:, :, None] - g.poles[:, None, :])  # (N, E, K)
     total = np.matmul(-1j * beta, np.swapaxes(logs, 1, 2))  # (N, O, E)
-    result = np.abs(d[..., None]) ** 2 * omega[:, None, :] + 2.0 * total.real
+    constant = np.abs(d) ** 2 - 2.0 * (np.conj(e) * np.sum(r, axis=-1)).real
+    w = omega[:, None, :]
+    result = (
+        (np.abs(e) ** 2 / 3.0)[..., None] * w**3
+        - (np.conj(d) * e).imag[..., None] * w**2
+        + constant[..., None] * w
+        + 2.0 * total.real
+    )
     shaped: FloatArray = result.reshape(*g.direct.shape, omega.shape[-1])
     return shaped
 
@@ -407,40 +420,55 @@ def delayed_cross_antiderivative(
     -----
     The cross term of |G₁ + G₂ e^{−jωτ}|². On s = jω, with x = jω::
 
-        G₁ conj G₂ = d₁ d̄₂ + Σ_k α_k/(x − p_k) + Σ_l γ_l/(x + P̄_l)
-        α_k = r_k (d̄₂ − Σ_l R̄_l/(p_k + P̄_l)),   γ_l = −R̄_l (d₁ − Σ_k r_k/(p_k + P̄_l))
+        G₁ conj G₂ = κ₀ + κ₁ x + κ₂ ω² + Σ_k α_k/(x − p_k) + Σ_l γ_l/(x − q_l),  q_l = −P̄_l
+        α_k = r_k (d̄₂ − ē₂ p_k − Σ_l R̄_l/(p_k + P̄_l))
+        γ_l = −R̄_l (d₁ + e₁ q_l − Σ_k r_k/(p_k + P̄_l))
+        κ₀ = d₁ d̄₂ − e₁ Σ R̄_l − ē₂ Σ r_k,  κ₁ = e₁ d̄₂ − d₁ ē₂,  κ₂ = e₁ ē₂
 
-    (p, r: poles and residues of G₁; P, R: of G₂). With u = (q − jω)τ,
+    (p, r, d, e: poles, residues, direct and slope of G₁; P, R of G₂). With u = (q − jω)τ,
     d/dω [j e^{jωτ} e^u E₁(u)] = e^{jωτ}/(jω − q); e^{jωτ} e^u E₁(u) = e^{qτ} E₁(u). Where
     Re q < 0, u crosses E₁'s cut at ω = Im q and the principal value jumps; the term 2π e^{qτ} for
     ω > Im q makes the antiderivative continuous (on the whole line it is the residue 2π e^{qτ}
-    that closing the contour in the upper half plane gives). The constant term integrates to
-    d₁ d̄₂ e^{jωτ}/(jτ).
+    that closing the contour in the upper half plane gives). The polynomial part times e^{jωτ}
+    integrates by parts: ∫ e^{jωτ} = e^{jωτ}/(jτ), ∫ ω e^{jωτ} = e^{jωτ}(ω/(jτ) + 1/τ²),
+    ∫ ω² e^{jωτ} = e^{jωτ}(ω²/(jτ) + 2ω/τ² − 2/(jτ³)).
 
     References
     ----------
     Newland §7 (response to two inputs τ apart); Abramowitz & Stegun 5.1.1, 5.1.7.
     """
-    if np.any(g1.slope != 0) or np.any(g2.slope != 0):
-        raise ValueError("the cross term needs G without slope terms")
     tau = np.asarray(tau_s, dtype=np.float64)
     omega = np.asarray(omega_rad_s, dtype=np.float64)
-    same = g1.poles is g2.poles or np.array_equal(g1.poles, g2.poles)
-    inverse = (
-        g1.pairs() if same else 1.0 / (g1.poles[:, :, None] + np.conj(g2.poles)[:, None, :])
-    )  # (N, K, L)
-    r1, r2 = _flat(g1, g1.residues), _flat(g2, g2.residues)  # (N, O, K), (N, O, L)
+    if not (g1.poles is g2.poles or np.array_equal(g1.poles, g2.poles)):
+        raise ValueError("the cross term needs G₁ and G₂ on the same poles")
+    r1, r2 = _flat(g1, g1.residues), _flat(g2, g2.residues)  # (N, O, K)
     d1 = g1.direct.reshape(g1.direct.shape[0], -1)
     d2 = g2.direct.reshape(g2.direct.shape[0], -1)
-    alpha = r1 * (np.conj(d2)[..., None] - np.matmul(np.conj(r2), np.swapaxes(inverse, 1, 2)))
-    gamma = -np.conj(r2) * (d1[..., None] - np.matmul(r1, inverse))
+    e1 = g1.slope.reshape(g1.slope.shape[0], -1)
+    e2 = g2.slope.reshape(g2.slope.shape[0], -1)
+    p = g1.poles[:, None, :]
+    q = -np.conj(g2.poles)[:, None, :]
+    # Σ_l R̄_l/(p_k + p̄_l) = conj(R @ P)_k and Σ_k r_k/(p_k + p̄_l) = (r @ P)_l
+    alpha = r1 * (np.conj(d2)[..., None] - np.conj(e2)[..., None] * p - np.conj(g1.times_pairs(r2)))
+    gamma = -np.conj(r2) * (d1[..., None] + e1[..., None] * q - g1.times_pairs(r1))
     poles = np.concatenate([g1.poles, -np.conj(g2.poles)], axis=-1)
     weights = np.concatenate([alpha, gamma], axis=-1)  # (N, O, K + L)
     terms = _delayed_pole_antiderivative(poles, tau, omega)  # (N, E, K + L)
-    oscillation = np.exp(1j * omega * tau[:, None]) / (1j * tau[:, None])  # (N, E)
-    total = (d1 * np.conj(d2))[..., None] * oscillation[:, None, :] + np.matmul(
-        weights, np.swapaxes(terms, 1, 2)
+    # the polynomial part κ₀ + κ₁ jω + κ₂ ω² times e^{jωτ}, integrated in closed form
+    kappa0 = (
+        d1 * np.conj(d2) - e1 * np.sum(np.conj(r2), axis=-1) - np.conj(e2) * np.sum(r1, axis=-1)
     )
+    kappa1 = e1 * np.conj(d2) - d1 * np.conj(e2)
+    kappa2 = e1 * np.conj(e2)
+    t = tau[:, None, None]
+    w = omega[:, None, :]
+    phase = np.exp(1j * w * t)
+    polynomial = phase * (
+        kappa0[..., None] / (1j * t)
+        + 1j * kappa1[..., None] * (w / (1j * t) + 1.0 / t**2)
+        + kappa2[..., None] * (w**2 / (1j * t) + 2.0 * w / t**2 - 2.0 / (1j * t**3))
+    )
+    total = polynomial + np.matmul(weights, np.swapaxes(terms, 1, 2))
     result: FloatArray = (2.0 * total.real).reshape(*g1.direct.shape, omega.shape[-1])
     return result
 

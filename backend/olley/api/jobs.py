@@ -10,7 +10,6 @@ job's directory; the computing thread sees it between chunks and stops.
 
 from __future__ import annotations
 
-import contextlib
 import json
 import os
 import shutil
@@ -57,7 +56,8 @@ class JobStore:
         job_id = uuid.uuid4().hex
         path = self.root / job_id
         path.mkdir()
-        self.write(job_id, state="queued", progress=0.0, count=count, error=None)
+        state = {"state": "queued", "progress": 0.0, "count": count, "error": None}
+        (path / "state.json").write_text(json.dumps({**state, "updated": time.time()}))
         return job_id
 
     def read(self, job_id: str) -> dict[str, Any] | None:
@@ -74,28 +74,40 @@ class JobStore:
     def write(self, job_id: str, **fields: Any) -> None:
         """Update the job's state (a no-op once the job is deleted); progress never goes back."""
         path = self.root / job_id
-        if not path.is_dir():
+        state = self.read(job_id)
+        if state is None:
             return
-        state = self.read(job_id) or {}
         if "progress" in fields:
             fields["progress"] = max(float(fields["progress"]), float(state.get("progress", 0)))
         state.update(fields, updated=time.time())
-        handle, temporary = tempfile.mkstemp(dir=path, suffix=".tmp")
-        with os.fdopen(handle, "w") as file:
-            json.dump(state, file)
-        with contextlib.suppress(FileNotFoundError):  # deleted meanwhile
+        try:
+            handle, temporary = tempfile.mkstemp(dir=path, suffix=".tmp")
+            with os.fdopen(handle, "w") as file:
+                json.dump(state, file)
             os.replace(temporary, path / "state.json")
+        except FileNotFoundError:  # deleted meanwhile (its directory renamed away)
+            pass
 
     def exists(self, job_id: str) -> bool:
         """Whether the job still exists (not deleted)."""
         return (self.root / job_id).is_dir()
 
     def delete(self, job_id: str) -> bool:
-        """Remove the job; False if there was none."""
+        """Remove the job; False if there was none.
+
+        The directory is first renamed away in one step, so the job's thread, which writes into
+        it by its name, finds it gone at once (and stops at its next chunk) rather than racing
+        the removal of its files.
+        """
         path = self.path(job_id)
-        if path is None or not path.is_dir():
+        if path is None:
             return False
-        shutil.rmtree(path, ignore_errors=True)
+        trash = self.root / f".deleted-{job_id}-{uuid.uuid4().hex[:8]}"
+        try:
+            os.rename(path, trash)
+        except (FileNotFoundError, NotADirectoryError):
+            return False
+        shutil.rmtree(trash, ignore_errors=True)
         return True
 
     def save(self, job_id: str, figures: tuple[str, ...], result: core_sweeps.SweepResult) -> None:
@@ -228,7 +240,7 @@ def execute(
 def status(store: JobStore, job_id: str) -> JobStatus | None:
     """The job's status, or None if there is no such job."""
     state = store.read(job_id)
-    if state is None:
+    if state is None or "state" not in state:
         return None
     job_state: JobState = state["state"]
     return JobStatus(

@@ -14,6 +14,8 @@ from typing import Annotated, Any, Literal, Self
 from pydantic import (
     ConfigDict,
     Field,
+    ModelWrapValidatorHandler,
+    PrivateAttr,
     ValidationInfo,
     create_model,
     field_validator,
@@ -111,6 +113,15 @@ class SweepParameters(ApiModel):
     """Base of the swept parameters: each an optional list of values."""
 
     model_config = ConfigDict(populate_by_name=False)
+    _order: list[str] = PrivateAttr(default_factory=list)
+
+    @model_validator(mode="wrap")
+    @classmethod
+    def _keep_order(cls, data: Any, handler: ModelWrapValidatorHandler[Self]) -> Self:
+        model = handler(data)
+        if isinstance(data, dict):
+            model._order = [str(key) for key in data]
+        return model
 
     @model_validator(mode="after")
     def _not_empty(self) -> Self:
@@ -120,12 +131,13 @@ class SweepParameters(ApiModel):
 
     def swept(self) -> dict[str, list[Any]]:
         """The swept parameters by their public (dotted) names, in the request's order."""
-        out: dict[str, list[Any]] = {}
+        given: dict[str, list[Any]] = {}
         for key, info in type(self).model_fields.items():
             value = getattr(self, key)
             if value is not None:
-                out[info.alias or key] = value
-        return out
+                given[info.alias or key] = value
+        order = [name for name in self._order if name in given]
+        return {name: given[name] for name in [*order, *(n for n in given if n not in order)]}
 
 
 def _vehicle_fields(model: type[ApiModel], prefix: str = "") -> dict[str, Any]:

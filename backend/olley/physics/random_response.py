@@ -929,15 +929,24 @@ def _mean_squares(
     total = np.zeros(front.direct.shape)
     b = 0 if bands_rad_s is None else bands_rad_s.shape[0]
     in_bands = np.zeros((*front.direct.shape, b))
+    # adjacent bands share an edge: evaluate each edge once
+    edges, where = (
+        (np.zeros(0), np.zeros((0, 2), dtype=np.intp))
+        if bands_rad_s is None
+        else np.unique(bands_rad_s, return_inverse=True)
+    )
+    where = where.reshape(-1, 2)
     for segment in segments:
         points = np.column_stack([segment.low_rad_s, segment.high_rad_s])
-        if bands_rad_s is not None:
-            edges = np.broadcast_to(bands_rad_s.T.reshape(1, -1), (n, 2 * b))
-            points = np.concatenate([points, edges], axis=1)
+        if edges.size:
+            points = np.concatenate([points, np.broadcast_to(edges, (n, edges.size))], axis=1)
         f = _segment_power(front, rear, tau_s, segment, points)
         coefficient = segment.coefficient.reshape(n, *(1,) * len(front.outputs))
         total += coefficient * (f[..., 1] - f[..., 0])
-        in_bands += coefficient[..., None] * (f[..., 2 + b :] - f[..., 2 : 2 + b])
+        at_edges = f[..., 2:]
+        in_bands += coefficient[..., None] * (
+            at_edges[..., where[:, 1]] - at_edges[..., where[:, 0]]
+        )
     return np.maximum(total, 0.0), None if bands_rad_s is None else np.maximum(in_bands, 0.0)
 
 

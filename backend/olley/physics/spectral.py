@@ -50,7 +50,8 @@ ASYMPTOTIC_E1_TERMS: Final[int] = 30
 """Terms of the asymptotic series of e^z E₁(z)."""
 
 ZERO_AT_ORIGIN_RTOL: Final[float] = 1e-7
-"""G(0) counts as zero, so G(s)/s has no pole at 0, when |G(0)| ≤ this × Σ |r_k/p_k| + |d|."""
+"""G(0) counts as zero, so G(s)/s has no pole at 0, when |G(0)| ≤ this × (Σ |r_k/p_k| + |d|),
+that scale taken at least 1e-6 of the model's largest output's."""
 
 
 @dataclass(frozen=True)
@@ -209,6 +210,10 @@ def over_s(g: PoleResidue) -> PoleResidue:
     scaled = g.residues / g.expanded(g.poles)
     at_zero = g.direct - np.sum(scaled, axis=-1)
     scale = np.sum(np.abs(scaled), axis=-1) + np.abs(g.direct)
+    # against the largest output of the model: an output that hardly responds at all (the front
+    # of a half car whose axles are uncoupled, r_y² = l_f l_r) carries the others' round-off
+    largest = np.max(scale.reshape(scale.shape[0], -1), axis=1)
+    scale = np.maximum(scale, largest.reshape(-1, *(1,) * (scale.ndim - 1)) * 1e-6)
     if np.any(np.abs(at_zero) > ZERO_AT_ORIGIN_RTOL * scale):
         raise ValueError("G(0) ≠ 0: G(s)/s has a pole at s = 0")
     return PoleResidue(g.poles, scaled, g.slope.copy(), np.zeros_like(g.slope), g.fixed_poles)

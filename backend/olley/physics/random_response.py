@@ -17,6 +17,7 @@ References
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Final, Literal
@@ -1174,7 +1175,10 @@ def half_car_random_figures(
         _refuse_undamped(g.poles)
         tau = (part["front_axle_to_cg_m"] + part["rear_axle_to_cg_m"]) / v
         # and the seat acceleration weighted by Wk and by the absorbed-power filter
-        front, rear = weighted(g[:, 0], 0, filters), weighted(g[:, 1], 0, filters)
+        front = weighted(g[:, 0], 0, filters)
+        rear = dataclasses.replace(  # on the very same poles, to share the pair matrix
+            weighted(g[:, 1], 0, filters), poles=front.poles, cache=front.cache
+        )
         return _mean_squares(front, rear, tau, _segments(road, v, band), bands_rad_s)
 
     mean_square, bands = _in_chunks(chunk, arrays, speed)

@@ -80,35 +80,63 @@ class PoleResidue:
     fixed_poles: ComplexArray | None = field(default=None, repr=False, compare=False)
     """The last M poles when they are the same for every model (a weighting's): the pair matrix
     1/(p_k + p̄_l) then has a block shared by all models."""
+    weighted_outputs: tuple[tuple[int, int, int], ...] = field(
+        default=(), repr=False, compare=False
+    )
+    """(output, start, size): the only fixed poles at which that (flattened) output has residues;
+    every other output has residues at the models' own poles only. Empty: no such knowledge."""
+    cache: dict[str, ComplexArray] = field(default_factory=dict, repr=False, compare=False)
+    """Blocks of the pair matrix, which depend on the poles only: shared by the functions made
+    from these on the same poles (:func:`over_s`, indexing)."""
+
+    def _pairs(self, key: str, first: ComplexArray, second: ComplexArray) -> ComplexArray:
+        if key not in self.cache:
+            self.cache[key] = 1.0 / (first + second)
+        return self.cache[key]
 
     def times_pairs(self, r: ComplexArray) -> ComplexArray:
         """r @ P for r of shape (N, O, K) and the pair matrix P_kl = 1/(p_k + p̄_l) (Hermitian:
-        conj(r @ P)_k = Σ_l r̄_l P_kl), by blocks when the last poles are fixed."""
+        conj(r @ P)_k = Σ_l r̄_l P_kl), by blocks when the last poles are fixed; where an output
+        has no residue the result is left 0 (it is only ever multiplied by that residue)."""
         fixed = 0 if self.fixed_poles is None else self.fixed_poles.size
         k = self.poles.shape[1] - fixed
         own = self.poles[:, :k]
-        pairs = 1.0 / (own[:, :, None] + np.conj(own)[:, None, :])  # (N, K, K)
+        pairs = self._pairs("own", own[:, :, None], np.conj(own)[:, None, :])  # (N, K, K)
         if not fixed:
             product: ComplexArray = np.matmul(r, pairs)
             return product
         assert self.fixed_poles is not None
-        mu = self.fixed_poles
-        cross = 1.0 / (own[:, :, None] + np.conj(mu)[None, None, :])  # P_km, (N, K, M)
-        fixed_pairs = 1.0 / (mu[:, None] + np.conj(mu)[None, :])  # (M, M), one for all
-        rc, rm = r[..., :k], r[..., k:]
-        out = np.empty_like(r)
-        # column l of the design poles: Σ_k r_k P_kl + Σ_m r_m P_ml, P_ml = conj(P_lm)
-        out[..., :k] = np.matmul(rc, pairs) + np.matmul(rm, np.conj(np.swapaxes(cross, 1, 2)))
-        out[..., k:] = np.matmul(rc, cross) + (rm.reshape(-1, fixed) @ fixed_pairs).reshape(
-            rm.shape
-        )
+        blocks = self.weighted_outputs or tuple(
+            (o, k, fixed) for o in range(r.shape[1])
+        )  # without the knowledge: every output on every fixed pole
+        out = np.zeros_like(r)
+        special = sorted({o for o, _, _ in blocks})
+        plain = [o for o in range(r.shape[1]) if o not in special]
+        if plain:
+            out[:, plain, :k] = np.matmul(r[:, plain, :k], pairs)
+        for o, start, size in blocks:
+            mu = self.fixed_poles[start - k : start - k + size]
+            # P_km (N, K, M), and P_mm' (M, M), one for all
+            cross = self._pairs(f"cross{start}", own[:, :, None], np.conj(mu)[None, None, :])
+            fixed_pairs = self._pairs(f"fixed{start}", mu[:, None], np.conj(mu)[None, :])
+            rc, rm = r[:, o : o + 1, :k], r[:, o : o + 1, start : start + size]
+            # column l of the own poles: Σ_k r_k P_kl + Σ_m r_m P_ml, with P_ml = conj(P_lm)
+            out[:, o : o + 1, :k] = np.matmul(rc, pairs) + np.matmul(
+                rm, np.conj(np.swapaxes(cross, 1, 2))
+            )
+            out[:, o : o + 1, start : start + size] = np.matmul(rc, cross) + rm @ fixed_pairs
         return out
 
     def __getitem__(self, index: int | tuple[int | slice, ...]) -> PoleResidue:
         """The outputs at ``index`` of the output axes (every model kept)."""
         key = (slice(None), *(index if isinstance(index, tuple) else (index,)))
         return PoleResidue(
-            self.poles, self.residues[key], self.direct[key], self.slope[key], self.fixed_poles
+            self.poles,
+            self.residues[key],
+            self.direct[key],
+            self.slope[key],
+            self.fixed_poles,
+            cache=self.cache,
         )
 
     @property
@@ -216,7 +244,15 @@ def over_s(g: PoleResidue) -> PoleResidue:
     scale = np.maximum(scale, largest.reshape(-1, *(1,) * (scale.ndim - 1)) * 1e-6)
     if np.any(np.abs(at_zero) > ZERO_AT_ORIGIN_RTOL * scale):
         raise ValueError("G(0) ≠ 0: G(s)/s has a pole at s = 0")
-    return PoleResidue(g.poles, scaled, g.slope.copy(), np.zeros_like(g.slope), g.fixed_poles)
+    return PoleResidue(
+        g.poles,
+        scaled,
+        g.slope.copy(),
+        np.zeros_like(g.slope),
+        g.fixed_poles,
+        g.weighted_outputs,
+        g.cache,
+    )
 
 
 def zpk_pole_residue(
@@ -305,6 +341,7 @@ def weighted(
         )
         start += mu.size
     mu_all = np.concatenate(mus)
+    offsets = np.concatenate([[0], np.cumsum([mu.size for mu in mus])[:-1]]).astype(int).tolist()
     poles = np.concatenate([g.poles, np.broadcast_to(mu_all, (n, mu_all.size))], axis=-1)
     zeros = np.zeros((n, len(parts)), dtype=np.complex128)
     return PoleResidue(
@@ -313,6 +350,12 @@ def weighted(
         direct=np.concatenate([g.direct, zeros], axis=1),
         slope=np.concatenate([g.slope, zeros], axis=1),
         fixed_poles=mu_all if g.fixed_poles is None else np.concatenate([g.fixed_poles, mu_all]),
+        weighted_outputs=tuple(
+            (o + i, k + offset, mu.size)
+            for i, (mu, offset) in enumerate(zip(mus, offsets, strict=True))
+        )
+        if g.fixed_poles is None
+        else (),
     )
 
 
@@ -458,7 +501,18 @@ def delayed_cross_antiderivative(
     gamma = -np.conj(r2) * (d1[..., None] + e1[..., None] * q - g1.times_pairs(r1))
     poles = np.concatenate([g1.poles, -np.conj(g2.poles)], axis=-1)
     weights = np.concatenate([alpha, gamma], axis=-1)  # (N, O, K + L)
-    terms = _delayed_pole_antiderivative(poles, tau, omega)  # (N, E, K + L)
+    fixed = 0 if g1.fixed_poles is None else g1.fixed_poles.size
+    if fixed and np.all(tau == tau[0]) and np.all(omega == omega[:1]):
+        # the weightings' poles with one delay and one band for every design (a sweep at one
+        # speed and wheelbase): their terms are the same for all, computed once
+        k = g1.poles.shape[1]
+        own = np.r_[0 : k - fixed, k : 2 * k - fixed]
+        shared = np.r_[k - fixed : k, 2 * k - fixed : 2 * k]
+        terms = np.empty((*omega.shape, 2 * k), dtype=np.complex128)
+        terms[..., own] = _delayed_pole_antiderivative(poles[:, own], tau, omega)
+        terms[..., shared] = _delayed_pole_antiderivative(poles[:1, shared], tau[:1], omega[:1])
+    else:
+        terms = _delayed_pole_antiderivative(poles, tau, omega)  # (N, E, K + L)
     # the polynomial part κ₀ + κ₁ jω + κ₂ ω² times e^{jωτ}, integrated in closed form
     kappa0 = (
         d1 * np.conj(d2) - e1 * np.sum(np.conj(r2), axis=-1) - np.conj(e2) * np.sum(r1, axis=-1)

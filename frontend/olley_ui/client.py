@@ -6,25 +6,40 @@ schemas (``olley_shared.schemas``), the same models the API validates and answer
 uses. Failures are turned into two exceptions that the dashboard can say in plain words:
 :class:`ApiUnavailable` (nothing answers, a timeout, a 5xx) and :class:`ApiRejected` (the API
 answered 4xx, with its own message).
+
+The design sweeps answer in the request (``half_car_sweep``) or as a background job
+(``submit_half_car_sweep`` → 202 with the job; ``job_status``, ``half_car_job_result`` and
+``delete_job`` follow it); their answers are large and every job is new, so they are never
+cached.
 """
 
 from __future__ import annotations
 
 import threading
 from collections import OrderedDict
-from typing import TypeVar
+from typing import Any, Final, TypeVar
 
 import httpx
 from olley_shared.schemas.common import HealthResponse
 from olley_shared.schemas.presets import PresetsResponse
 from olley_shared.schemas.report import HalfCarReport, HalfCarReportRequest
 from olley_shared.schemas.road import Iso8608ClassOut
+from olley_shared.schemas.sweep import (
+    HalfCarSweepRequest,
+    HalfCarSweepResponse,
+    JobAccepted,
+    JobStatus,
+    QuarterCarSweepRequest,
+    QuarterCarSweepResponse,
+)
 from pydantic import BaseModel, RootModel, ValidationError
 
 M = TypeVar("M", bound=BaseModel)
 
 API_PREFIX = "/api/v1"
 DEFAULT_TIMEOUT_S = 5.0
+SWEEP_TIMEOUT_S = 60.0
+"""Time allowed for a foreground sweep [s] (its grid and the optimum in one request)."""
 
 
 class ApiError(Exception):
@@ -99,6 +114,9 @@ class OlleyApi:
         self.cache_hits = 0
         self.requests_sent = 0
         """Requests that went to the API (cache hits excluded), for tests and benchmarks."""
+        self._own_timeouts = http is None
+        """A request's own timeout (a sweep's) applies to the client's own pool; a given
+        ``http`` keeps its timeouts (the API's TestClient has none)."""
         self._http = http or httpx.Client(
             base_url=self.base_url,
             timeout=httpx.Timeout(timeout_s, connect=min(2.0, timeout_s)),
@@ -110,37 +128,65 @@ class OlleyApi:
         """Close the connection pool."""
         self._http.close()
 
-    def post(self, path: str, body: BaseModel, answer: type[M]) -> M:
-        """``POST {path}`` (e.g. ``"/quarter-car/modes"``) with a request model, parsed into
-        the ``answer`` model. Identical bodies are answered from the cache."""
-        content = body.model_dump_json(exclude_unset=False).encode()
+    def post(
+        self,
+        path: str,
+        body: BaseModel,
+        answer: type[M],
+        *,
+        cache: bool = True,
+        timeout_s: float | None = None,
+        status: int = 200,
+    ) -> M:
+        """``POST {path}`` (e.g. ``"/quarter-car/modes"``) with a request model (by its fields'
+        public names), parsed into the ``answer`` model. Identical bodies are answered from the
+        cache unless ``cache`` is false; ``timeout_s`` replaces the client's timeout; ``status``
+        is the success status the endpoint answers (202 for a job)."""
+        content = body.model_dump_json(by_alias=True).encode()
+        if not cache or self._cache_size <= 0:
+            return self._send("POST", path, answer, content, timeout_s=timeout_s, status=status)
         key = (path, content)
-        if self._cache_size > 0:
-            with self._cache_lock:
-                hit = self._cache.get(key)
-                if hit is not None:
-                    self._cache.move_to_end(key)
-                    self.cache_hits += 1
-                    return hit  # type: ignore[return-value]
-        got = self._send("POST", path, answer, content)
-        if self._cache_size > 0:
-            with self._cache_lock:
-                self._cache[key] = got
-                while len(self._cache) > self._cache_size:
-                    self._cache.popitem(last=False)
+        with self._cache_lock:
+            hit = self._cache.get(key)
+            if hit is not None:
+                self._cache.move_to_end(key)
+                self.cache_hits += 1
+                return hit  # type: ignore[return-value]
+        got = self._send("POST", path, answer, content, timeout_s=timeout_s, status=status)
+        with self._cache_lock:
+            self._cache[key] = got
+            while len(self._cache) > self._cache_size:
+                self._cache.popitem(last=False)
         return got
 
     def get(self, path: str, answer: type[M]) -> M:
         """``GET {path}``, parsed into the ``answer`` model (never cached)."""
         return self._send("GET", path, answer, None)
 
-    def _send(self, method: str, path: str, model: type[M], content: bytes | None) -> M:
+    def delete(self, path: str) -> None:
+        """``DELETE {path}`` (answered 204, no content)."""
+        self._send("DELETE", path, None, None, status=204)
+
+    def _send(
+        self,
+        method: str,
+        path: str,
+        model: type[M] | None,
+        content: bytes | None,
+        *,
+        timeout_s: float | None = None,
+        status: int = 200,
+    ) -> M:
+        path = api_path(path)
         url = f"{API_PREFIX}{path}"
         headers = {"Content-Type": "application/json"} if content is not None else None
+        extra: dict[str, Any] = {}
+        if timeout_s is not None and self._own_timeouts:
+            extra["timeout"] = httpx.Timeout(timeout_s, connect=min(2.0, timeout_s))
         with self._cache_lock:
             self.requests_sent += 1
         try:
-            response = self._http.request(method, url, content=content, headers=headers)
+            response = self._http.request(method, url, content=content, headers=headers, **extra)
         except httpx.TimeoutException as exc:
             raise ApiUnavailable(
                 f"The API at {self.base_url} did not answer {path} in time ({type(exc).__name__})."
@@ -151,10 +197,12 @@ class OlleyApi:
             ) from exc
         if 400 <= response.status_code < 500:
             raise ApiRejected(response.status_code, _error_message(response), path)
-        if response.status_code != 200:
+        if response.status_code != status:
             raise ApiUnavailable(
                 f"The API at {self.base_url} failed on {path} with HTTP {response.status_code}."
             )
+        if model is None:
+            return None  # type: ignore[return-value]
         try:
             return model.model_validate_json(response.content)
         except ValidationError as exc:
@@ -181,6 +229,68 @@ class OlleyApi:
     def report(self, body: HalfCarReportRequest) -> HalfCarReport:
         """POST /half-car/report: the sections of one design that ``body`` asks for."""
         return self.post("/half-car/report", body, HalfCarReport)
+
+    def half_car_sweep(self, body: HalfCarSweepRequest) -> HalfCarSweepResponse:
+        """POST /half-car/sweep, answered in the request (``body.run`` is "foreground")."""
+        return self.post(
+            "/half-car/sweep", _run(body, "foreground"), HalfCarSweepResponse, **_SWEEP
+        )
+
+    def quarter_car_sweep(self, body: QuarterCarSweepRequest) -> QuarterCarSweepResponse:
+        """POST /quarter-car/sweep, answered in the request (``body.run`` is "foreground")."""
+        return self.post(
+            "/quarter-car/sweep", _run(body, "foreground"), QuarterCarSweepResponse, **_SWEEP
+        )
+
+    def submit_half_car_sweep(self, body: HalfCarSweepRequest) -> JobAccepted:
+        """POST /half-car/sweep as a background job (``body.run`` is "background"): 202 with
+        the job's id and status URL."""
+        return self.post(
+            "/half-car/sweep", _run(body, "background"), JobAccepted, **_SWEEP, status=202
+        )
+
+    def submit_quarter_car_sweep(self, body: QuarterCarSweepRequest) -> JobAccepted:
+        """POST /quarter-car/sweep as a background job: 202 with the job."""
+        return self.post(
+            "/quarter-car/sweep", _run(body, "background"), JobAccepted, **_SWEEP, status=202
+        )
+
+    def job_status(self, status_url: str) -> JobStatus:
+        """GET /jobs/{id} (the job's ``status_url``): its state and progress."""
+        return self.get(status_url, JobStatus)
+
+    def half_car_job_result(self, result_url: str) -> HalfCarSweepResponse:
+        """GET /jobs/{id}/result of a half-car sweep (the status's ``result_url``)."""
+        return self._send("GET", result_url, HalfCarSweepResponse, None, timeout_s=SWEEP_TIMEOUT_S)
+
+    def quarter_car_job_result(self, result_url: str) -> QuarterCarSweepResponse:
+        """GET /jobs/{id}/result of a quarter-car sweep."""
+        return self._send(
+            "GET", result_url, QuarterCarSweepResponse, None, timeout_s=SWEEP_TIMEOUT_S
+        )
+
+    def delete_job(self, status_url: str) -> None:
+        """DELETE /jobs/{id}: cancel the job and remove it (``ApiRejected`` 404 if gone)."""
+        self.delete(status_url)
+
+
+_SWEEP: Final[dict[str, Any]] = {"cache": False, "timeout_s": SWEEP_TIMEOUT_S}
+"""A sweep's answer is large and a job is new each time: no cache, a longer timeout."""
+
+S = TypeVar("S", HalfCarSweepRequest, QuarterCarSweepRequest)
+
+
+def _run(body: S, run: str) -> S:
+    """``body`` to run in the foreground or as a job (a copy when it says otherwise)."""
+    return body if body.run == run else body.model_copy(update={"run": run})
+
+
+def api_path(url: str) -> str:
+    """The path under the API's prefix of an endpoint given as a path (``"/jobs/1"``), a path
+    with the prefix (``"/api/v1/jobs/1"``, as the API's links are) or a whole URL."""
+    if "://" in url:
+        url = "/" + url.split("://", 1)[1].split("/", 1)[-1]
+    return url.removeprefix(API_PREFIX) if url.startswith(API_PREFIX + "/") else url
 
 
 class _Iso8608Classes(RootModel[list[Iso8608ClassOut]]):

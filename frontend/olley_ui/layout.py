@@ -13,6 +13,7 @@ from typing import Any, Final
 import viser
 from olley_shared.schemas.report import STUDY_FACTORS
 
+from olley_ui import explore
 from olley_ui import readouts as ro
 from olley_ui import state as st
 from olley_ui.plots import (
@@ -119,6 +120,8 @@ class Gui:
     study_curve_dropdown: Any
     study_html: Any
     time_html: Any
+    explore: explore.ExploreGui
+    """The Explore tab's widgets (the design sweep)."""
 
 
 def _chart_specs() -> dict[str, tuple[str, PlotSpec, int]]:
@@ -403,10 +406,14 @@ def make_gui(
         "Road & comfort": viser.Icon.ARMCHAIR_2,
         "Study": viser.Icon.CHART_LINE,
         "Time": viser.Icon.WAVE_SINE,
+        "Explore": viser.Icon.CHART_DOTS,
     }
     extras: dict[str, Any] = {}
     for tab, icon in icons.items():
-        with plots.add_tab(tab, icon):
+        with plots.add_tab(tab, icon) as tab_handle:
+            if tab == "Explore":
+                extras["explore"] = explore.make_explore_gui(gui, tab_handle, setup, CLASS_LABELS)
+                continue
             if tab == "Study":
                 choice(
                     "study_parameter",
@@ -452,6 +459,7 @@ def make_gui(
         study_curve_dropdown=extras["study_curve"],
         study_html=extras["study"],
         time_html=extras["time"],
+        explore=extras["explore"],
     )
     show_road_widgets(handles, setup)
     return handles

@@ -5,7 +5,8 @@ slider names) and submits the setup to the tab's latest-wins worker. The worker 
 :class:`~olley_ui.pipeline.Pipeline` for the report (one request), draws the panels it changed
 and the new animation in one batch of messages, and, once the setup has rested, asks for the
 later sections (a second request: the ride-limiting speed and the parameter study). A newer
-setup skips whatever is left of an older one.
+setup skips whatever is left of an older one. The Explore tab (:class:`~olley_ui.explorer.Explorer`)
+runs its sweeps on workers of its own, follows the setup and hands back a design to apply.
 """
 
 from __future__ import annotations
@@ -15,7 +16,7 @@ import html
 import threading
 import time
 import uuid
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from typing import Any, Final
 
 import viser
@@ -29,6 +30,7 @@ from olley_ui import readouts as ro
 from olley_ui import state as st
 from olley_ui.animation import Animation
 from olley_ui.client import ApiError, ApiRejected, OlleyApi
+from olley_ui.explorer import Explorer
 from olley_ui.health import HEALTH_INTERVAL_S, HealthMonitor
 from olley_ui.pipeline import Answer, Pipeline
 from olley_ui.scene import CarScene, RenderMode
@@ -98,6 +100,14 @@ class Session:
         self.worker: LatestWinsWorker[st.Setup] = LatestWinsWorker(
             self._compute, name=f"olley-worker-{client.client_id}"
         )
+        self.explorer = Explorer(
+            self.gui.explore,
+            api=api,
+            client=client,
+            get_setup=lambda: self.setup,
+            apply=self.apply_design,
+            name=f"olley-explore-{client.client_id}",
+        )
         monitor.add_listener(self._on_health)
         if monitor.up is False:
             self._set_status("down", monitor.message, self._down_detail())
@@ -109,6 +119,7 @@ class Session:
         self.alive = False
         self.monitor.remove_listener(self._on_health)
         self.worker.stop()
+        self.explorer.close()
         self.animation.stop()
 
     # --- the page's URL (share links) --------------------------------------------------------
@@ -202,6 +213,7 @@ class Session:
         views.draw_speed_line(self.gui, setup, self.answer)
         views.draw_class_line(self.gui, self.iso_classes, setup)
         self.worker.submit(setup)
+        self.explorer.setup_changed(setup)
 
     def _on_drive_random(self, _event: viser.GuiEvent[Any]) -> None:
         self.gui.choices["road_kind"].value = st.ROAD_LABELS["random"]
@@ -257,6 +269,18 @@ class Session:
             f"{html.escape(preset.description)}</div>"
         )
         self.worker.submit(setup)
+        self.explorer.setup_changed(setup)
+
+    def apply_design(self, values: Mapping[str, float]) -> None:
+        """Set the sliders to a design of the Explore tab (its values by setup path; the setup
+        keeps them exact, the sliders show them on their steps)."""
+        self._changed_at = time.perf_counter()
+        with self._lock:
+            self.setup = st.set_values(self.setup, values)
+            setup = self.setup
+        layout.show_setup(self.gui, setup)
+        self.worker.submit(setup)
+        self.explorer.setup_changed(setup)
 
     def _load_lists(self) -> None:
         """The ISO 8608 classes and the presets, from the API (once per tab)."""

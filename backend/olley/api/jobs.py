@@ -32,6 +32,13 @@ from olley.physics import sweeps as core_sweeps
 
 API_PREFIX = "/api/v1"
 
+PROGRESS_STEPS = 20
+"""A job of fewer than ``PROGRESS_STEPS × sweep_chunk_designs`` designs is cut into about this many
+chunks, so its progress moves in steps even for a dashboard's grid."""
+
+MIN_CHUNK_DESIGNS = 256
+"""The smallest chunk: below it a task's overhead outweighs its computation."""
+
 ANALYSIS_SHARE = 0.02
 """Share of the progress kept for the front, the best design and the optimum after the chunks."""
 
@@ -212,8 +219,10 @@ def execute(
         def progress(done: int, total: int) -> None:
             store.write(job_id, progress=(1.0 - ANALYSIS_SHARE) * done / total)
 
+        # about 20 chunks (a progress bar that moves) for a job of fewer designs than that
+        chunk = min(chunk_designs, max(MIN_CHUNK_DESIGNS, -(-plan.count // PROGRESS_STEPS)))
         figures = engine.evaluate(
-            plan.evaluate, designs, chunk_designs, progress, lambda: not store.exists(job_id)
+            plan.evaluate, designs, chunk, progress, lambda: not store.exists(job_id)
         )
         result = core_sweeps.analyse(
             designs,

@@ -287,7 +287,7 @@ def third_octave_bands(frequency_hz: ArrayLike, psd: ArrayLike) -> ThirdOctaveBa
     ISO 2631 (1978) boundaries are r.m.s. accelerations in third-octave bands (clause 4), so a
     band's r.m.s. is the value to set beside them; the Janeway limit as an r.m.s. value is
     ``max_acceleration_rms_m_s2`` of :func:`janeway_limits`. Integrate on a grid that resolves
-    the PSD's peaks (the random response passes its grid refined at each resonance).
+    the PSD's peaks (the random response integrates its bands exactly instead).
 
     References
     ----------

@@ -158,8 +158,7 @@ class QuarterCarRandomResponse:
     absorbed_power_w : float
         Absorbed power of the body acceleration [W].
     third_octave : ThirdOctaveBands
-        R.m.s. body acceleration per third-octave band [m/s²], integrated on the grid refined
-        at each resonance.
+        R.m.s. body acceleration per third-octave band [m/s²], integrated exactly over each band.
     """
 
     frequency_hz: FloatArray
@@ -237,8 +236,7 @@ class HalfCarRandomResponse:
     seat_position_m : float
         Seat position from the CG, positive forward [m].
     third_octave : ThirdOctaveBands
-        R.m.s. seat acceleration per third-octave band [m/s²], integrated on the grid refined
-        at each resonance.
+        R.m.s. seat acceleration per third-octave band [m/s²], integrated exactly over each band.
     """
 
     frequency_hz: FloatArray
@@ -362,9 +360,9 @@ def quarter_car_random_response(
     Notes
     -----
     S_y(f) = |H_y(f)|² S(f) with H_y from :func:`olley.physics.quarter_car.quarter_car_response`;
-    σ_y² = ∫ S_y df and a_w² = ∫ |W_k|² S_a df by the trapezoid rule on the log grid merged with
-    a grid refined at each resonance (:func:`integration_grid`), so the values do not depend on
-    ``points`` even for a lightly damped car. The returned PSD curves are on the log grid of
+    σ_y² = ∫ S_y df and a_w² = ∫ |W_k|² S_a df, each third-octave band's too, by
+    :func:`quarter_car_random_figures` (exact for ISO 8608 roads, the same code as a sweep's), so
+    the values do not depend on ``points``. The returned PSD curves are on the log grid of
     ``points`` points.
 
     References
@@ -457,8 +455,8 @@ def half_car_random_response(
     The rear input is the front input delayed by τ = L/V, so the two inputs are fully correlated
     and S_y = |H_f + H_r e^{−jωL/V}|² S(f). :func:`olley.physics.half_car.half_car_response`
     already returns the combined H = H_f + H_r e^{−jωL/V} per metre of front road, hence
-    S_y = |H|² S(f). The integrals use the log grid merged with a grid refined at each of the
-    four resonances (:func:`integration_grid`); the PSD curves are returned on the log grid.
+    S_y = |H|² S(f). The integrals come from :func:`half_car_random_figures` (exact for ISO 8608
+    roads, the same code as a sweep's); the PSD curves are returned on the log grid.
 
     References
     ----------

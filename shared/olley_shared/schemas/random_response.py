@@ -139,7 +139,7 @@ class RideLimitingSpeedOut(ApiModel):
 
 class ThirdOctaveOut(ApiModel):
     """R.m.s. acceleration per third-octave band (the bands 0.5–80 Hz that the response covers
-    whole), integrated on the grid refined at each resonance: the values to set beside the
+    whole), integrated exactly over each band: the values to set beside the
     ISO 2631 (1978) boundaries, which are band r.m.s. values, and beside Janeway's limit as an
     r.m.s. (``max_acceleration_rms_m_s2`` of ``/comfort/janeway``)."""
 

@@ -112,7 +112,7 @@ def _parameters_model(name: str, doc: str, fields: dict[str, Any]) -> type[Sweep
 class SweepParameters(ApiModel):
     """Base of the swept parameters: each an optional list of values."""
 
-    model_config = ConfigDict(populate_by_name=False)
+    model_config = ConfigDict(populate_by_name=False, serialize_by_alias=True)
     _order: list[str] = PrivateAttr(default_factory=list)
 
     @model_validator(mode="wrap")

@@ -63,9 +63,11 @@ def quarter_car_random(
     ],
 ) -> Response:
     """S_y = |H_y|² S(f), S(f) = S(n = f/V)/V, integrated over the band (default 0.01–10
-    cycle/m) on the log grid refined at each resonance, so the r.m.s. values do not depend on
-    ``points``; lift-off probability Φ(−F_static/σ_F) for a Gaussian tire load. An undamped car
-    (damping 0, the default) has an unbounded r.m.s. response: 422."""
+    cycle/m) in closed form on ISO 8608 roads and flat parts (a trapezoid rule refined at each
+    resonance for other slopes), so the r.m.s. values do not depend on ``points`` and equal a
+    sweep's (`/quarter-car/sweep`) for the same design; lift-off probability Φ(−F_static/σ_F)
+    for a Gaussian tire load. An undamped car (damping 0, the default) has an unbounded r.m.s.
+    response: 422."""
     return json_response(answers.quarter_car_random_answer(body))
 
 

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Literal, Self
+from typing import Any, Literal, Self
 
 from pydantic import ConfigDict, Field, model_validator
 
@@ -14,6 +14,13 @@ from olley_shared.schemas.road import PsdModel
 
 MAX_RESPONSE_POINTS = 10_000
 """Largest number of points of the log frequency grid of the PSD curves."""
+
+
+def seat_position_field() -> Any:
+    """The seat's position of a half-car request (random response, sweep) [m]."""
+    return quantity(
+        "Seat position from the CG, positive towards the front", "m", default=0.0, ge=-20.0, le=20.0
+    )
 
 
 class SpatialBand(ApiModel):
@@ -197,9 +204,7 @@ class HalfCarRandomRequest(_RandomBase):
     )
 
     vehicle: HalfCarVehicle = Field(description="The half car.")
-    seat_position_m: float = quantity(
-        "Seat position from the CG, positive towards the front", "m", default=0.0, ge=-20.0, le=20.0
-    )
+    seat_position_m: float = seat_position_field()
 
 
 class AxleRandomOut(ApiModel):

@@ -24,10 +24,14 @@ from pydantic import (
 from pydantic.config import JsonDict
 from pydantic.fields import FieldInfo
 
-from olley_shared.schemas.common import ApiModel
+from olley_shared.schemas.common import ApiModel, quantity
 from olley_shared.schemas.half_car import LECTURE_HALF_CAR, Axle, HalfCarVehicle
 from olley_shared.schemas.quarter_car import LECTURE_QUARTER_CAR, QuarterCarVehicle
-from olley_shared.schemas.random_response import SpatialBand
+from olley_shared.schemas.random_response import (
+    HalfCarRandomRequest,
+    SpatialBand,
+    seat_position_field,
+)
 from olley_shared.schemas.road import PsdModel
 from olley_shared.vocabulary import (
     HALF_CAR_FIGURES,
@@ -42,9 +46,6 @@ from olley_shared.vocabulary import (
 
 SweepRun = Literal["foreground", "background"]
 """Where a sweep runs: in the request (up to the foreground limit) or as a background job."""
-
-SPEED_BOUNDS = {"gt": 0.0, "le": 200.0}
-"""The bounds of a speed, as in the random-response requests [m/s]."""
 
 
 def _bounds(info: FieldInfo) -> dict[str, float]:
@@ -85,7 +86,12 @@ def _values_field(description: str, unit: str, limits: dict[str, float], alias: 
 
 def _common_fields() -> dict[str, Any]:
     return {
-        "speed_m_s": _values_field("the forward speed V", "m/s", SPEED_BOUNDS, "speed_m_s"),
+        "speed_m_s": _values_field(
+            "the forward speed V",
+            "m/s",
+            _bounds(HalfCarRandomRequest.model_fields["speed_m_s"]),
+            "speed_m_s",
+        ),
         "road_class": (
             list[RoadClass] | None,
             Field(
@@ -190,13 +196,7 @@ def _grid_size(parameters: SweepParameters) -> int:
 
 class _SweepBase(SpatialBand):
     road: PsdModel = Field(description='The road PSD model, chosen by "kind".')
-    speed_m_s: float = Field(
-        gt=0.0,
-        le=200.0,
-        strict=True,
-        description="Forward speed V [m/s], > 0 and ≤ 200 m/s, unless swept.",
-        json_schema_extra={"unit": "m/s"},
-    )
+    speed_m_s: float = quantity("Forward speed V, unless swept", "m/s", gt=0.0, le=200.0)
     optimize: bool = Field(
         default=True,
         description="Also search the continuous optimum of the objective over the swept numeric "
@@ -292,14 +292,7 @@ class HalfCarSweepRequest(_SweepBase):
         description="Swept parameters and their values; the designs are the cartesian product, "
         "the last parameter varying fastest."
     )
-    seat_position_m: float = Field(
-        default=0.0,
-        ge=-20.0,
-        le=20.0,
-        strict=True,
-        description="Seat position from the CG, positive forward [m]. Default 0 (at the CG).",
-        json_schema_extra={"unit": "m"},
-    )
+    seat_position_m: float = seat_position_field()
     constraints: dict[HalfCarFigure, FigureBounds] = Field(
         default_factory=dict,
         description='Bounds on figures, e.g. {"suspension_travel_rms_m": {"max": 0.015}} (the '

@@ -102,3 +102,20 @@ MAX_BACKGROUND_DESIGNS: Final[int] = 2_000_000
 
 MAX_SWEEP_VALUES: Final[int] = 100_000
 """Largest number of values of one swept parameter."""
+
+FullCarModeName = Literal[
+    "bounce",
+    "pitch",
+    "roll",
+    "front wheel hop, in phase",
+    "front wheel hop, anti-phase",
+    "rear wheel hop, in phase",
+    "rear wheel hop, anti-phase",
+]
+"""What a mode of the full car mostly is: a body motion, or an axle's wheels moving together (in
+phase, the axle's bounce) or against each other (anti-phase, the axle's roll, "axle tramp")."""
+FULL_CAR_MODE_NAMES: Final[tuple[FullCarModeName, ...]] = get_args(FullCarModeName)
+
+FullCarInputs = Literal["in_phase", "anti_phase"]
+"""The road inputs of a full car's frequency response: the same under both tracks (bounce), or
+opposite (roll)."""

@@ -22,6 +22,7 @@ from olley.api.errors import install_error_handlers
 from olley.api.limits import BodySizeLimitMiddleware
 from olley.api.routes import (
     comfort,
+    full_car,
     half_car,
     health,
     jobs,
@@ -44,6 +45,7 @@ ROUTERS: list[APIRouter] = [
     pitch_bounce.router,
     wheelbase.router,
     half_car.router,
+    full_car.router,
     road.router,
     tire.router,
     comfort.router,

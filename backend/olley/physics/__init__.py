@@ -20,6 +20,7 @@ road_psd            road PSDs, ISO 8608 classes, profile synthesis and classific
 tire_nonuniformity  imbalance, radial force harmonics from runout, critical speeds
 comfort             Janeway, ISO 2631-1 Wk/Wd, a_w, VDV, ISO 2631 (1978), absorbed power
 spectral            exact band integrals of rational spectra (pole–residue form), batched
+full_car            7-dof full car: roll from springs, tracks and anti-roll bars; modes, responses
 random_response     quarter and half car on a road PSD, one or many designs; ride-limiting speed
 sweeps              design grids, the comfort–road-holding Pareto front, the best design, optimum
 """

@@ -1,0 +1,125 @@
+"""The answers of ``/api/v1/full-car/...`` (issue 13): schema in, one core call, schema out."""
+
+from __future__ import annotations
+
+from olley_shared.schemas.full_car import (
+    FullCarCorners,
+    FullCarEquivalentsResponse,
+    FullCarFrequencyRequest,
+    FullCarFrequencyResponse,
+    FullCarModeOut,
+    FullCarModeShape,
+    FullCarModesResponse,
+    FullCarVehicle,
+)
+from olley_shared.schemas.half_car import Axle, HalfCarVehicle
+from olley_shared.schemas.pitch_bounce import OlleyRuleOut
+
+from olley.api import convert
+from olley.api.convert import finite
+from olley.physics import full_car as core
+
+
+def vehicle(body: FullCarVehicle) -> core.FullCar:
+    """The core's full car of the schema's."""
+    return core.FullCar(
+        sprung_mass_kg=body.sprung_mass_kg,
+        pitch_radius_of_gyration_m=body.pitch_radius_of_gyration_m,
+        roll_radius_of_gyration_m=body.roll_radius_of_gyration_m,
+        front_axle_to_cg_m=body.front_axle_to_cg_m,
+        rear_axle_to_cg_m=body.rear_axle_to_cg_m,
+        front_track_m=body.front_track_m,
+        rear_track_m=body.rear_track_m,
+        front=core.FullCarAxle(**body.front.model_dump()),
+        rear=core.FullCarAxle(**body.rear.model_dump()),
+    )
+
+
+def modes_answer(body: FullCarVehicle) -> FullCarModesResponse:
+    """``POST /full-car/modes``."""
+    result = core.full_car_modes(vehicle(body))
+    front, rear = result.roll_stiffness_n_m_per_rad
+    return FullCarModesResponse(
+        modes=[
+            FullCarModeOut(
+                natural_frequency_hz=finite(m.natural_frequency_hz, "natural_frequency_hz"),
+                damping_ratio=finite(m.damping_ratio, "damping_ratio"),
+                undamped_frequency_hz=finite(m.undamped_frequency_hz, "undamped_frequency_hz"),
+                name=m.name,
+                shape=FullCarModeShape(
+                    **{
+                        name: finite(value, name)
+                        for name, value in zip(core.STATE_NAMES, m.shape, strict=True)
+                    }
+                ),
+            )
+            for m in result.modes
+        ],
+        roll_frequency_hz=finite(result.roll_frequency_hz, "roll_frequency_hz"),
+        front_roll_stiffness_n_m_per_rad=finite(front, "front roll stiffness"),
+        rear_roll_stiffness_n_m_per_rad=finite(rear, "rear roll stiffness"),
+        front_roll_stiffness_share=finite(result.front_roll_stiffness_share, "roll share"),
+        olley_rules=[
+            OlleyRuleOut(rule=rule.rule, passed=rule.passed, message=rule.message)
+            for rule in result.olley_rules
+        ],
+    )
+
+
+def equivalents_answer(body: FullCarVehicle) -> FullCarEquivalentsResponse:
+    """``POST /full-car/equivalents``."""
+    result = core.full_car_equivalents(vehicle(body))
+    half = result.half_car
+
+    def axle(a: object) -> Axle:
+        return Axle(**{k: getattr(a, k) for k in Axle.model_fields})
+
+    corners = [convert.quarter_car_vehicle(c) for c in result.corners]
+    return FullCarEquivalentsResponse(
+        half_car=HalfCarVehicle(
+            sprung_mass_kg=half.sprung_mass_kg,
+            pitch_radius_of_gyration_m=half.pitch_radius_of_gyration_m,
+            front_axle_to_cg_m=half.front_axle_to_cg_m,
+            rear_axle_to_cg_m=half.rear_axle_to_cg_m,
+            front=axle(half.front),
+            rear=axle(half.rear),
+        ),
+        corners=FullCarCorners(**dict(zip(core.CORNERS, corners, strict=True))),
+    )
+
+
+def frequency_answer(body: FullCarFrequencyRequest) -> FullCarFrequencyResponse:
+    """``POST /full-car/frequency-response``."""
+    r = core.full_car_response(
+        vehicle(body.vehicle),
+        body.speed_m_s,
+        convert.grid(body),
+        body.inputs,
+        (body.seat_x_m, body.seat_y_m),
+    )
+    curves = convert.complex_curves(
+        [
+            ("bounce_transmissibility", "bounce_phase_deg", r.bounce),
+            ("pitch_rad_per_m", "pitch_phase_deg", r.pitch),
+            ("roll_rad_per_m", "roll_phase_deg", r.roll),
+            ("seat_acceleration_m_s2_per_m", "seat_acceleration_phase_deg", r.seat_acceleration),
+        ]
+    )
+    corners = {
+        f"{corner}_suspension_travel": convert.finite_list(abs(r.suspension_travel[i]), corner)
+        for i, corner in enumerate(core.CORNERS)
+    }
+    loads = {
+        f"{corner}_dynamic_tire_load_n_per_m": convert.finite_list(
+            abs(r.dynamic_tire_load[i]), corner
+        )
+        for i, corner in enumerate(core.CORNERS)
+    }
+    return FullCarFrequencyResponse(
+        frequency_hz=convert.finite_list(r.frequency_hz, "frequency_hz"),
+        speed_m_s=body.speed_m_s,
+        inputs=body.inputs,
+        **curves,
+        **corners,
+        **loads,
+    )

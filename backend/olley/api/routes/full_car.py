@@ -1,0 +1,63 @@
+"""``/api/v1/full-car/...``: the 7-dof full car with roll (issue 13): modes, equivalents, curves."""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+from fastapi import APIRouter, Body, Response
+from olley_shared.schemas.full_car import (
+    LECTURE_FULL_CAR,
+    FullCarEquivalentsResponse,
+    FullCarFrequencyRequest,
+    FullCarFrequencyResponse,
+    FullCarModesResponse,
+    FullCarVehicle,
+)
+
+from olley.api import full_car as answers
+from olley.api.deps import MediaTypeDep
+from olley.api.responses import CURVE_RESPONSES, ERROR_RESPONSES, curve_response, json_response
+
+router = APIRouter(prefix="/full-car", tags=["full car"])
+
+_EXAMPLES = {"sedan": {"summary": "A compact sedan, per wheel", "value": LECTURE_FULL_CAR}}
+
+
+@router.post(
+    "/modes",
+    response_model=FullCarModesResponse,
+    responses=ERROR_RESPONSES,
+    summary="The seven modes, the roll frequency, the roll-stiffness split, Olley's rules",
+)
+def modes(body: Annotated[FullCarVehicle, Body(openapi_examples=_EXAMPLES)]) -> Response:
+    """Bounce, pitch, roll and the in-phase and anti-phase wheel hops of each axle (damped and
+    undamped frequencies, damping ratios, shapes); the roll frequency from the springs, tracks,
+    bars and roll inertia; the front's share of the roll stiffness (k t²/2 + K_arb per axle);
+    Olley's rules with rule 4 judged on the computed roll frequency."""
+    return json_response(answers.modes_answer(body))
+
+
+@router.post(
+    "/equivalents",
+    response_model=FullCarEquivalentsResponse,
+    responses=ERROR_RESPONSES,
+    summary="The half car of a full car, and each corner's quarter car",
+)
+def equivalents(body: Annotated[FullCarVehicle, Body(openapi_examples=_EXAMPLES)]) -> Response:
+    """The half car (both wheels of each axle: per-wheel values doubled), which the full car
+    equals on identical left and right roads; each corner's quarter car (its static share of the
+    body on its wheel)."""
+    return json_response(answers.equivalents_answer(body))
+
+
+@router.post(
+    "/frequency-response",
+    response_model=FullCarFrequencyResponse,
+    responses=CURVE_RESPONSES,
+    summary="Responses to in-phase (bounce) or anti-phase (roll) roads at speed V (JSON or CSV)",
+)
+def frequency_response(body: FullCarFrequencyRequest, media: MediaTypeDep) -> Response:
+    """(K − ω²M + jωC) Q = (K0 + jωC0) Z0 with Z0 = (1, ±1, e, ±e) per metre of left front road,
+    e = e^{−jωL/V}: bounce, pitch, roll, the acceleration at the seat (x, y), and each corner's
+    suspension travel and dynamic tire load."""
+    return curve_response(answers.frequency_answer(body), media)

@@ -1,0 +1,226 @@
+"""Full car with roll (7 dof, issue 13): the vehicle, its modes and equivalents, its responses.
+
+The names are pinned: scripts rely on them. Each axle holds the values of one wheel (where the
+half car's axles hold both wheels); ``/full-car/equivalents`` gives the half car of a full car.
+"""
+
+from __future__ import annotations
+
+from pydantic import ConfigDict, Field
+from pydantic.config import JsonDict
+
+from olley_shared.schemas.common import ApiModel, FrequencyGrid, curve, phase, quantity
+from olley_shared.schemas.half_car import HalfCarVehicle
+from olley_shared.schemas.pitch_bounce import OlleyRuleOut
+from olley_shared.schemas.quarter_car import QuarterCarVehicle
+from olley_shared.vocabulary import FullCarInputs, FullCarModeName
+
+LECTURE_FULL_CAR: JsonDict = {
+    "sprung_mass_kg": 1200.0,
+    "pitch_radius_of_gyration_m": 1.2,
+    "roll_radius_of_gyration_m": 0.55,
+    "front_axle_to_cg_m": 1.15,
+    "rear_axle_to_cg_m": 1.45,
+    "front_track_m": 1.50,
+    "rear_track_m": 1.48,
+    "front": {
+        "unsprung_mass_kg": 40.0,
+        "spring_rate_n_per_m": 22_000.0,
+        "damping_n_s_per_m": 1_500.0,
+        "tire_rate_n_per_m": 200_000.0,
+        "tire_damping_n_s_per_m": 0.0,
+        "anti_roll_bar_rate_n_m_per_rad": 15_000.0,
+    },
+    "rear": {
+        "unsprung_mass_kg": 38.0,
+        "spring_rate_n_per_m": 26_000.0,
+        "damping_n_s_per_m": 1_400.0,
+        "tire_rate_n_per_m": 200_000.0,
+        "tire_damping_n_s_per_m": 0.0,
+        "anti_roll_bar_rate_n_m_per_rad": 5_000.0,
+    },
+}
+"""A compact sedan's corners (per wheel), the example of /docs."""
+
+
+class FullCarAxle(ApiModel):
+    """One axle of the full car, as the values of one of its two wheels."""
+
+    unsprung_mass_kg: float = quantity("Unsprung mass of one wheel", "kg", gt=0.0, le=1e5)
+    spring_rate_n_per_m: float = quantity(
+        "Wheel rate of one corner's spring, at the wheel", "N/m", gt=0.0, le=1e10
+    )
+    damping_n_s_per_m: float = quantity(
+        "One corner's damper, at the wheel", "N·s/m", default=0.0, ge=0.0, le=1e9
+    )
+    tire_rate_n_per_m: float = quantity("One tire's vertical rate", "N/m", gt=0.0, le=1e10)
+    tire_damping_n_s_per_m: float = quantity(
+        "One tire's damping", "N·s/m", default=0.0, ge=0.0, le=1e9
+    )
+    anti_roll_bar_rate_n_m_per_rad: float = quantity(
+        "The axle's anti-roll bar: moment per radian of body roll relative to the axle (a rate "
+        "K_arb/t² on the left-right difference of the suspension deflections)",
+        "N·m/rad",
+        default=0.0,
+        ge=0.0,
+        le=1e9,
+    )
+
+
+class FullCarVehicle(ApiModel):
+    """The full car: the body (mass, pitch and roll inertia, CG position, tracks) on two axles."""
+
+    model_config = ConfigDict(json_schema_extra={"examples": [LECTURE_FULL_CAR]})
+
+    sprung_mass_kg: float = quantity("Sprung mass m_s", "kg", gt=0.0, le=1e6)
+    pitch_radius_of_gyration_m: float = quantity(
+        "Pitch radius of gyration r_y (I_y = m_s r_y²)", "m", gt=0.0, le=20.0
+    )
+    roll_radius_of_gyration_m: float = quantity(
+        "Roll radius of gyration r_x (I_x = m_s r_x²)", "m", gt=0.0, le=20.0
+    )
+    front_axle_to_cg_m: float = quantity(
+        "Distance l_f from the front axle to the CG", "m", gt=0.0, le=20.0
+    )
+    rear_axle_to_cg_m: float = quantity(
+        "Distance l_r from the rear axle to the CG", "m", gt=0.0, le=20.0
+    )
+    front_track_m: float = quantity(
+        "Front track t_f (between the wheel centres)", "m", gt=0.0, le=10.0
+    )
+    rear_track_m: float = quantity(
+        "Rear track t_r (between the wheel centres)", "m", gt=0.0, le=10.0
+    )
+    front: FullCarAxle = Field(description="The front axle, per wheel.")
+    rear: FullCarAxle = Field(description="The rear axle, per wheel.")
+
+
+class FullCarModeShape(ApiModel):
+    """An undamped mode shape, its largest-magnitude component +1."""
+
+    bounce_m: float = Field(description="Bounce of the CG.")
+    pitch_rad: float = Field(description="Pitch (a body point at x moves z − x θ).")
+    roll_rad: float = Field(description="Roll (left side up positive: a point at y moves + y φ).")
+    front_left_wheel_m: float = Field(description="Front left wheel.")
+    front_right_wheel_m: float = Field(description="Front right wheel.")
+    rear_left_wheel_m: float = Field(description="Rear left wheel.")
+    rear_right_wheel_m: float = Field(description="Rear right wheel.")
+
+
+class FullCarModeOut(ApiModel):
+    """One mode of the full car."""
+
+    natural_frequency_hz: float = Field(description="Damped natural frequency |λ|/2π [Hz].")
+    damping_ratio: float = Field(description="Damping ratio −Re λ/|λ| [-].")
+    undamped_frequency_hz: float = Field(description="Undamped natural frequency [Hz].")
+    name: FullCarModeName = Field(description="What the mode mostly is.")
+    shape: FullCarModeShape = Field(description="Normalised undamped shape.")
+
+
+class FullCarModesResponse(ApiModel):
+    """Answer of ``POST /api/v1/full-car/modes``."""
+
+    modes: list[FullCarModeOut] = Field(description="The seven modes, by undamped frequency.")
+    roll_frequency_hz: float = Field(description="Undamped frequency of the roll mode [Hz].")
+    front_roll_stiffness_n_m_per_rad: float = Field(
+        description="Front suspension roll stiffness k t²/2 + K_arb [N·m/rad]."
+    )
+    rear_roll_stiffness_n_m_per_rad: float = Field(
+        description="Rear suspension roll stiffness k t²/2 + K_arb [N·m/rad]."
+    )
+    front_roll_stiffness_share: float = Field(
+        description="The roll-stiffness distribution: the front's share K_φf/(K_φf + K_φr) [-]."
+    )
+    olley_rules: list[OlleyRuleOut] = Field(
+        description="Olley's four rules: 1–3 on the half car of /full-car/equivalents, rule 4 on "
+        "the computed roll frequency."
+    )
+
+
+class FullCarCorners(ApiModel):
+    """One quarter car per corner."""
+
+    front_left: QuarterCarVehicle
+    front_right: QuarterCarVehicle
+    rear_left: QuarterCarVehicle
+    rear_right: QuarterCarVehicle
+
+
+class FullCarEquivalentsResponse(ApiModel):
+    """Answer of ``POST /api/v1/full-car/equivalents``."""
+
+    half_car: HalfCarVehicle = Field(
+        description="Both wheels of each axle together (per-wheel values doubled): the car's "
+        "side view, which it equals on identical left and right roads."
+    )
+    corners: FullCarCorners = Field(
+        description="Each corner's quarter car: its static share of the body on its wheel."
+    )
+
+
+class FullCarFrequencyRequest(FrequencyGrid):
+    """Body of ``POST /api/v1/full-car/frequency-response``."""
+
+    model_config = ConfigDict(
+        json_schema_extra={
+            "examples": [
+                {
+                    "vehicle": LECTURE_FULL_CAR,
+                    "speed_m_s": 20.0,
+                    "inputs": "anti_phase",
+                    "f_min_hz": 0.1,
+                    "f_max_hz": 30.0,
+                    "points": 400,
+                    "spacing": "log",
+                }
+            ]
+        }
+    )
+
+    vehicle: FullCarVehicle = Field(description="The full car.")
+    speed_m_s: float = quantity(
+        "Forward speed V (the rear wheels see the front inputs delayed by L/V)",
+        "m/s",
+        gt=0.0,
+        le=200.0,
+    )
+    inputs: FullCarInputs = Field(
+        default="in_phase",
+        description='"in_phase": the same road under both tracks (bounce and pitch); '
+        '"anti_phase": opposite roads, the right track −1 × the left (roll). Per metre of the '
+        "left front road.",
+    )
+    seat_x_m: float = quantity(
+        "Seat position from the CG, positive forward", "m", default=0.0, ge=-20.0, le=20.0
+    )
+    seat_y_m: float = quantity(
+        "Seat position from the CG, positive to the left", "m", default=0.0, ge=-10.0, le=10.0
+    )
+
+
+class FullCarFrequencyResponse(ApiModel):
+    """Full-car responses per metre of left front road (rear inputs delayed by L/V)."""
+
+    frequency_hz: list[float] = Field(description="The requested grid [Hz], ends exact.")
+    speed_m_s: float = Field(description="The forward speed [m/s].")
+    inputs: FullCarInputs = Field(description="The road inputs of the response.")
+    bounce_transmissibility: list[float] = curve("Bounce of the CG |Z/Z0|", "m/m")
+    bounce_phase_deg: list[float] = phase("Z/Z0")
+    pitch_rad_per_m: list[float] = curve("Pitch |Θ/Z0|", "rad/m")
+    pitch_phase_deg: list[float] = phase("Θ/Z0")
+    roll_rad_per_m: list[float] = curve("Roll |Φ/Z0|", "rad/m")
+    roll_phase_deg: list[float] = phase("Φ/Z0")
+    seat_acceleration_m_s2_per_m: list[float] = curve(
+        "Vertical acceleration at the seat ω²|Z − x Θ + y Φ|/|Z0|", "(m/s²)/m"
+    )
+    seat_acceleration_phase_deg: list[float] = phase("the seat acceleration")
+    front_left_suspension_travel: list[float] = curve("Front left suspension travel", "m/m")
+    front_right_suspension_travel: list[float] = curve("Front right suspension travel", "m/m")
+    rear_left_suspension_travel: list[float] = curve("Rear left suspension travel", "m/m")
+    rear_right_suspension_travel: list[float] = curve("Rear right suspension travel", "m/m")
+    front_left_dynamic_tire_load_n_per_m: list[float] = curve("Front left dynamic tire load", "N/m")
+    front_right_dynamic_tire_load_n_per_m: list[float] = curve(
+        "Front right dynamic tire load", "N/m"
+    )
+    rear_left_dynamic_tire_load_n_per_m: list[float] = curve("Rear left dynamic tire load", "N/m")
+    rear_right_dynamic_tire_load_n_per_m: list[float] = curve("Rear right dynamic tire load", "N/m")

@@ -1,0 +1,101 @@
+"""``/api/v1/full-car/...``: each answer is the core's for the same input (the core is checked in
+tests/physics/test_full_car.py against an M-K model written there and the half car), and every bad
+input is a 422 that names the field, its unit and its bound."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from fastapi.testclient import TestClient
+from olley.api.main import create_app
+from olley.physics.full_car import FullCar, FullCarAxle, full_car_modes, full_car_response
+from olley_shared.schemas.full_car import LECTURE_FULL_CAR
+
+
+@pytest.fixture(scope="module")
+def client() -> TestClient:
+    return TestClient(create_app())
+
+
+def _core() -> FullCar:
+    body = dict(LECTURE_FULL_CAR)
+    front, rear = body.pop("front"), body.pop("rear")
+    return FullCar(**body, front=FullCarAxle(**front), rear=FullCarAxle(**rear))  # type: ignore[arg-type]
+
+
+def test_modes_are_the_cores(client: TestClient) -> None:
+    data = client.post("/api/v1/full-car/modes", json=LECTURE_FULL_CAR).json()
+    core = full_car_modes(_core())
+    assert [m["name"] for m in data["modes"]] == [m.name for m in core.modes]
+    np.testing.assert_allclose(
+        [m["undamped_frequency_hz"] for m in data["modes"]],
+        [m.undamped_frequency_hz for m in core.modes],
+        rtol=1e-12,
+    )
+    assert data["roll_frequency_hz"] == pytest.approx(core.roll_frequency_hz, rel=1e-12)
+    assert data["front_roll_stiffness_share"] == pytest.approx(core.front_roll_stiffness_share)
+    assert [r["rule"] for r in data["olley_rules"]] == [1, 2, 3, 4]
+    assert data["olley_rules"][3]["passed"] is not None  # judged on the computed roll frequency
+
+
+def test_equivalents_double_each_wheel(client: TestClient) -> None:
+    data = client.post("/api/v1/full-car/equivalents", json=LECTURE_FULL_CAR).json()
+    front = LECTURE_FULL_CAR["front"]
+    assert data["half_car"]["front"]["spring_rate_n_per_m"] == 2 * front["spring_rate_n_per_m"]  # type: ignore[index]
+    assert set(data["corners"]) == {"front_left", "front_right", "rear_left", "rear_right"}
+
+
+@pytest.mark.parametrize("inputs", ["in_phase", "anti_phase"])
+def test_frequency_response_is_the_cores_and_has_a_csv(client: TestClient, inputs: str) -> None:
+    body = {
+        "vehicle": LECTURE_FULL_CAR,
+        "speed_m_s": 20.0,
+        "inputs": inputs,
+        "seat_x_m": 0.3,
+        "seat_y_m": 0.4,
+        "f_min_hz": 0.2,
+        "f_max_hz": 25.0,
+        "points": 60,
+    }
+    data = client.post("/api/v1/full-car/frequency-response", json=body).json()
+    core = full_car_response(_core(), 20.0, np.array(data["frequency_hz"]), inputs, (0.3, 0.4))  # type: ignore[arg-type]
+    np.testing.assert_allclose(data["roll_rad_per_m"], np.abs(core.roll), rtol=1e-12, atol=1e-300)
+    np.testing.assert_allclose(
+        data["rear_right_dynamic_tire_load_n_per_m"], np.abs(core.dynamic_tire_load[3]), rtol=1e-12
+    )
+    csv = client.post(
+        "/api/v1/full-car/frequency-response", json=body, headers={"Accept": "text/csv"}
+    ).text
+    assert csv.splitlines()[0].startswith("frequency_hz,bounce_transmissibility")
+    assert len(csv.splitlines()) == 61
+
+
+@pytest.mark.parametrize(
+    ("change", "field", "words"),
+    [
+        ({"front_track_m": 0.0}, "body.front_track_m", "must be > 0 m"),
+        ({"roll_radius_of_gyration_m": 0.0}, "body.roll_radius_of_gyration_m", "must be > 0 m"),
+        (
+            {"rear": {**LECTURE_FULL_CAR["rear"], "anti_roll_bar_rate_n_m_per_rad": -5.0}},  # type: ignore[dict-item]
+            "body.rear.anti_roll_bar_rate_n_m_per_rad",
+            "must be ≥ 0 N·m/rad",
+        ),
+    ],
+)
+def test_bad_input_names_the_field_its_unit_and_bound(
+    client: TestClient, change: dict[str, object], field: str, words: str
+) -> None:
+    response = client.post("/api/v1/full-car/modes", json={**LECTURE_FULL_CAR, **change})
+    assert response.status_code == 422
+    assert response.json()["message"].startswith(f"{field}: {words}")
+
+
+def test_operation_ids(client: TestClient) -> None:
+    paths = client.get("/api/v1/openapi.json").json()["paths"]
+    ids = {
+        op["operationId"]
+        for p, ops in paths.items()
+        if p.startswith("/api/v1/full-car")
+        for op in ops.values()
+    }
+    assert ids == {"full_car_modes", "full_car_equivalents", "full_car_frequency_response"}

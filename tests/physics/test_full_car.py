@@ -1,0 +1,211 @@
+"""The 7-dof full car (issue 13) against references written here: its own M-K model from the
+corner geometry, the half car it must equal on identical tracks, and the rigid-tire roll formula."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+import scipy.linalg
+from olley.physics.full_car import (
+    FullCar,
+    FullCarAxle,
+    full_car_equivalents,
+    full_car_matrices,
+    full_car_modes,
+    full_car_response,
+    roll_stiffness_n_m_per_rad,
+    static_corner_loads_n,
+)
+from olley.physics.half_car import half_car_response, static_axle_loads_n
+
+FRONT = FullCarAxle(40.0, 22_000.0, 1_500.0, 200_000.0, 50.0, 15_000.0)
+REAR = FullCarAxle(38.0, 26_000.0, 1_400.0, 210_000.0, 40.0, 5_000.0)
+CAR = FullCar(1200.0, 1.2, 0.55, 1.15, 1.45, 1.50, 1.48, FRONT, REAR)
+FREQUENCIES = np.geomspace(0.1, 40.0, 120)
+
+
+def _reference_mk(car: FullCar) -> tuple[np.ndarray, np.ndarray]:
+    """M and K from the potential energy written out by hand, term by term (Wong Fig 7.3): each
+    corner's spring on z − x θ + y φ − z_w, each bar (K_arb/t²) on d_L − d_R, each tire on z_w."""
+    m_s, l_f, l_r = car.sprung_mass_kg, car.front_axle_to_cg_m, car.rear_axle_to_cg_m
+    corners = [
+        (l_f, car.front_track_m / 2, car.front),
+        (l_f, -car.front_track_m / 2, car.front),
+        (-l_r, car.rear_track_m / 2, car.rear),
+        (-l_r, -car.rear_track_m / 2, car.rear),
+    ]
+    k = np.zeros((7, 7))
+    for i, (x, y, axle) in enumerate(corners):
+        row = np.zeros(7)
+        row[0], row[1], row[2], row[3 + i] = 1.0, -x, y, -1.0
+        k += axle.spring_rate_n_per_m * np.outer(row, row)
+        k[3 + i, 3 + i] += axle.tire_rate_n_per_m
+    for left, right, axle, track in (
+        (0, 1, car.front, car.front_track_m),
+        (2, 3, car.rear, car.rear_track_m),
+    ):
+        # d_L − d_R = (y_L − y_R) φ − z_wL + z_wR = t φ − z_wL + z_wR
+        row = np.zeros(7)
+        row[2], row[3 + left], row[3 + right] = track, -1.0, 1.0
+        k += axle.anti_roll_bar_rate_n_m_per_rad / track**2 * np.outer(row, row)
+    m = np.diag(
+        [
+            m_s,
+            m_s * car.pitch_radius_of_gyration_m**2,
+            m_s * car.roll_radius_of_gyration_m**2,
+            car.front.unsprung_mass_kg,
+            car.front.unsprung_mass_kg,
+            car.rear.unsprung_mass_kg,
+            car.rear.unsprung_mass_kg,
+        ]
+    )
+    return m, k
+
+
+def test_undamped_modes_equal_an_m_k_model_written_here() -> None:
+    """The seven undamped frequencies equal those of the hand-written M-K model to 1e-9."""
+    m, k = _reference_mk(CAR)
+    expected = np.sqrt(scipy.linalg.eigh(k, m, eigvals_only=True)) / (2 * math.pi)
+    got = sorted(mode.undamped_frequency_hz for mode in full_car_modes(CAR).modes)
+    np.testing.assert_allclose(got, expected, rtol=1e-9)
+    mats = full_car_matrices(CAR)
+    np.testing.assert_allclose(mats.stiffness, k, rtol=1e-12, atol=1e-6)
+
+
+def test_each_mode_has_its_own_name_and_the_symmetric_car_splits() -> None:
+    """Seven different names; the roll and the anti-phase hops are antisymmetric (no bounce, no
+    pitch), the others symmetric (no roll), as a left-right symmetric car must be."""
+    modes = full_car_modes(CAR).modes
+    assert len({m.name for m in modes}) == 7
+    for mode in modes:
+        bounce, pitch, roll, fl, fr, rl, rr = mode.shape
+        if mode.name == "roll" or "anti-phase" in mode.name:
+            assert abs(bounce) < 1e-9 and abs(pitch) < 1e-9
+            assert abs(fl + fr) < 1e-9 and abs(rl + rr) < 1e-9
+        else:
+            assert abs(roll) < 1e-9
+            assert abs(fl - fr) < 1e-9 and abs(rl - rr) < 1e-9
+
+
+def test_rigid_tires_give_the_roll_frequency_of_springs_and_bars() -> None:
+    """With rigid tires the roll mode is the body on K_φ = Σ (k t²/2 + K_arb):
+    f = √(K_φ/I_x)/2π (Gillespie ch. 8), to 1e-7 (tires of 10¹³ N/m)."""
+    stiff = FullCar(
+        1200.0,
+        1.2,
+        0.55,
+        1.15,
+        1.45,
+        1.50,
+        1.48,
+        FullCarAxle(40.0, 22_000.0, 1_500.0, 1e13, 0.0, 15_000.0),
+        FullCarAxle(38.0, 26_000.0, 1_400.0, 1e13, 0.0, 5_000.0),
+    )
+    k_phi = 22_000.0 * 1.50**2 / 2 + 15_000.0 + 26_000.0 * 1.48**2 / 2 + 5_000.0
+    expected = math.sqrt(k_phi / (1200.0 * 0.55**2)) / (2 * math.pi)
+    assert full_car_modes(stiff).roll_frequency_hz == pytest.approx(expected, rel=1e-7)
+    assert sum(roll_stiffness_n_m_per_rad(stiff)) == pytest.approx(k_phi, rel=1e-15)
+
+
+def test_the_roll_stiffness_share_and_rule_4_follow_the_bars() -> None:
+    """A stiffer front bar raises the front's share and the roll frequency; rule 4 (roll within
+    ±20 % of bounce and pitch) is judged on that computed frequency."""
+    soft = FullCar(
+        1200.0,
+        1.2,
+        0.70,
+        1.15,
+        1.45,
+        1.50,
+        1.48,
+        FullCarAxle(40.0, 22_000.0, 1_500.0, 200_000.0, 0.0, 0.0),
+        FullCarAxle(38.0, 26_000.0, 1_400.0, 200_000.0, 0.0, 0.0),
+    )
+    hard = FullCar(
+        1200.0,
+        1.2,
+        0.70,
+        1.15,
+        1.45,
+        1.50,
+        1.48,
+        FullCarAxle(40.0, 22_000.0, 1_500.0, 200_000.0, 0.0, 40_000.0),
+        FullCarAxle(38.0, 26_000.0, 1_400.0, 200_000.0, 0.0, 0.0),
+    )
+    a, b = full_car_modes(soft), full_car_modes(hard)
+    assert b.front_roll_stiffness_share > a.front_roll_stiffness_share
+    assert b.roll_frequency_hz > a.roll_frequency_hz
+    assert a.olley_rules[3].passed is True  # no bars: 1.43 Hz, within 20 % of 1.26 and 1.55 Hz
+    assert b.olley_rules[3].passed is False
+    assert f"{b.roll_frequency_hz:.3f}" in b.olley_rules[3].message
+
+
+def test_identical_tracks_give_the_half_car_of_the_equivalents() -> None:
+    """In-phase roads: bounce, pitch, seat acceleration, travel and tire loads (both wheels of an
+    axle together) equal those of /equivalents' half car to 1e-9, and the body does not roll."""
+    half = full_car_equivalents(CAR).half_car
+    full = full_car_response(CAR, 20.0, FREQUENCIES, "in_phase", (0.4, 0.0))
+    ref = half_car_response(half, 20.0, FREQUENCIES, seat_position_m=0.4)
+    scale = lambda a: np.max(np.abs(a))  # noqa: E731
+    for got, expected in (
+        (full.bounce, ref.bounce),
+        (full.pitch, ref.pitch),
+        (full.seat_acceleration, ref.seat_acceleration),
+        (full.suspension_travel[0], ref.front_suspension_travel),
+        (full.suspension_travel[3], ref.rear_suspension_travel),
+        (full.dynamic_tire_load[0] + full.dynamic_tire_load[1], ref.front_dynamic_tire_load),
+        (full.dynamic_tire_load[2] + full.dynamic_tire_load[3], ref.rear_dynamic_tire_load),
+    ):
+        assert np.max(np.abs(got - expected)) <= 1e-9 * scale(expected)
+    assert np.max(np.abs(full.roll)) <= 1e-12
+    np.testing.assert_allclose(
+        static_corner_loads_n(CAR)[[0, 2]] * 2, static_axle_loads_n(half), rtol=1e-12
+    )
+
+
+def test_opposite_tracks_roll_the_body_without_bouncing_it() -> None:
+    """Anti-phase roads: no bounce or pitch (a symmetric car); opposite left and right travels;
+    at low frequency the body follows the road's roll, ±1 m under a track t being a roll 2/t (the
+    two tracks differ by 1 %, so within 2 %)."""
+    full = full_car_response(CAR, 20.0, FREQUENCIES, "anti_phase")
+    assert np.max(np.abs(full.bounce)) <= 1e-12 and np.max(np.abs(full.pitch)) <= 1e-12
+    np.testing.assert_allclose(full.suspension_travel[0], -full.suspension_travel[1], atol=1e-12)
+    assert abs(full.roll[0]) == pytest.approx(2 / 1.49, rel=0.02)
+
+
+def test_the_corner_quarter_cars_hold_the_static_share_of_the_body() -> None:
+    """Each corner's quarter car: m_s l_r/(2L) at the front, m_s l_f/(2L) at the rear, on that
+    wheel's spring, damper and tire; the four add up to the body."""
+    corners = full_car_equivalents(CAR).corners
+    assert corners[0].sprung_mass_kg == pytest.approx(1200.0 * 1.45 / 2.6 / 2)
+    assert corners[2].sprung_mass_kg == pytest.approx(1200.0 * 1.15 / 2.6 / 2)
+    assert sum(c.sprung_mass_kg for c in corners) == pytest.approx(1200.0)
+    assert corners[3].spring_rate_n_per_m == REAR.spring_rate_n_per_m
+
+
+@pytest.mark.parametrize(
+    ("field", "value"),
+    [("front_track_m", 0.0), ("roll_radius_of_gyration_m", -1.0), ("rear_track_m", float("nan"))],
+)
+def test_invalid_bodies_are_refused_naming_the_field(field: str, value: float) -> None:
+    args = dict(
+        sprung_mass_kg=1200.0,
+        pitch_radius_of_gyration_m=1.2,
+        roll_radius_of_gyration_m=0.55,
+        front_axle_to_cg_m=1.15,
+        rear_axle_to_cg_m=1.45,
+        front_track_m=1.5,
+        rear_track_m=1.48,
+        front=FRONT,
+        rear=REAR,
+    )
+    args[field] = value
+    with pytest.raises(ValueError, match=field):
+        FullCar(**args)  # type: ignore[arg-type]
+
+
+def test_a_negative_bar_is_refused() -> None:
+    with pytest.raises(ValueError, match="anti_roll_bar_rate_n_m_per_rad"):
+        FullCarAxle(40.0, 22_000.0, 1_500.0, 200_000.0, 0.0, -1.0)

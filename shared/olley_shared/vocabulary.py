@@ -119,3 +119,7 @@ FULL_CAR_MODE_NAMES: Final[tuple[FullCarModeName, ...]] = get_args(FullCarModeNa
 FullCarInputs = Literal["in_phase", "anti_phase"]
 """The road inputs of a full car's frequency response: the same under both tracks (bounce), or
 opposite (roll)."""
+
+TrackCoherence = Literal["identical", "independent", "isotropic"]
+"""How the left and right tracks of a random road relate: the same road, unrelated roads of the
+same PSD, or the two tracks of an isotropic surface (Dodds & Robson 1973)."""

@@ -98,4 +98,47 @@ def test_operation_ids(client: TestClient) -> None:
         if p.startswith("/api/v1/full-car")
         for op in ops.values()
     }
-    assert ids == {"full_car_modes", "full_car_equivalents", "full_car_frequency_response"}
+    assert ids == {
+        "full_car_modes",
+        "full_car_equivalents",
+        "full_car_frequency_response",
+        "full_car_random_response",
+    }
+
+
+def test_random_response_is_the_cores(client: TestClient) -> None:
+    """The answer is the core's (itself checked against the half car and brute force)."""
+    from olley.physics.full_car import full_car_random_response
+    from olley.physics.road_psd import iso8608_psd
+
+    body = {
+        "vehicle": LECTURE_FULL_CAR,
+        "road": {"kind": "iso8608", "road_class": "D"},
+        "speed_m_s": 15.0,
+        "coherence": "isotropic",
+        "seat_x_m": 0.2,
+        "seat_y_m": 0.35,
+    }
+    data = client.post("/api/v1/full-car/random-response", json=body).json()
+    core = full_car_random_response(_core(), iso8608_psd("D"), 15.0, "isotropic", (0.2, 0.35))
+    assert data["roll_acceleration_rms_rad_s2"] == pytest.approx(
+        core.roll_acceleration_rms_rad_s2, rel=1e-12
+    )
+    assert data["dynamic_tire_load_rms_n"]["rear_left"] == pytest.approx(
+        core.dynamic_tire_load_rms_n[2], rel=1e-12
+    )
+    assert data["comfort"]
+
+
+def test_the_isotropic_model_on_another_road_is_a_422_naming_coherence(client: TestClient) -> None:
+    body = {
+        "vehicle": LECTURE_FULL_CAR,
+        "speed_m_s": 15.0,
+        "coherence": "isotropic",
+        "road": {"kind": "power_law", "g_m3": 1e-6, "n0_cycles_per_m": 1.0, "p1": 2.5},
+    }
+    response = client.post("/api/v1/full-car/random-response", json=body)
+    assert response.status_code == 422
+    assert response.json()["message"].startswith("body.coherence:")
+    body["coherence"] = "independent"
+    assert client.post("/api/v1/full-car/random-response", json=body).status_code == 200

@@ -14,11 +14,15 @@ from olley.physics.full_car import (
     full_car_equivalents,
     full_car_matrices,
     full_car_modes,
+    full_car_random_response,
     full_car_response,
+    isotropic_coherency,
     roll_stiffness_n_m_per_rad,
     static_corner_loads_n,
 )
 from olley.physics.half_car import half_car_response, static_axle_loads_n
+from olley.physics.random_response import half_car_random_response
+from olley.physics.road_psd import RoadPsd, iso8608_psd
 
 FRONT = FullCarAxle(40.0, 22_000.0, 1_500.0, 200_000.0, 50.0, 15_000.0)
 REAR = FullCarAxle(38.0, 26_000.0, 1_400.0, 210_000.0, 40.0, 5_000.0)
@@ -209,3 +213,117 @@ def test_invalid_bodies_are_refused_naming_the_field(field: str, value: float) -
 def test_a_negative_bar_is_refused() -> None:
     with pytest.raises(ValueError, match="anti_roll_bar_rate_n_m_per_rad"):
         FullCarAxle(40.0, 22_000.0, 1_500.0, 200_000.0, 0.0, -1.0)
+
+
+# --- random response on two tracks ------------------------------------------------------------
+
+ROAD = iso8608_psd("C")
+
+
+def test_identical_tracks_give_the_half_cars_random_response() -> None:
+    """γ = 1: the seat's r.m.s. and a_w, the absorbed power and each corner's load (half its
+    axle's) equal the half car of /equivalents on the same road to 1e-9."""
+    full = full_car_random_response(CAR, ROAD, 20.0, "identical", (0.3, 0.0))
+    half = half_car_random_response(full_car_equivalents(CAR).half_car, ROAD, 20.0, 0.3)
+    assert full.seat_acceleration_rms_m_s2 == pytest.approx(
+        half.seat_acceleration_rms_m_s2, rel=1e-9
+    )
+    assert full.weighted_seat_acceleration_rms_m_s2 == pytest.approx(
+        half.weighted_seat_acceleration_rms_m_s2, rel=1e-9
+    )
+    assert full.absorbed_power_w == pytest.approx(half.absorbed_power_w, rel=1e-9)
+    assert full.dynamic_tire_load_rms_n[0] == pytest.approx(
+        half.front.dynamic_tire_load_rms_n / 2, rel=1e-9
+    )
+    assert full.dynamic_tire_load_rms_n[3] == pytest.approx(
+        half.rear.dynamic_tire_load_rms_n / 2, rel=1e-9
+    )
+    assert full.suspension_travel_rms_m[2] == pytest.approx(
+        half.rear.suspension_travel_rms_m, rel=1e-9
+    )
+    assert full.roll_acceleration_rms_rad_s2 < 1e-9
+
+
+def _track_reference(car: FullCar, speed: float, seat: tuple[float, float]) -> dict[str, float]:
+    """Independent tracks by brute force: each track driven alone (its front wheel, and its rear
+    wheel L/V later), the response solved from M, C, K written here (as _reference_mk, with the
+    dampers and the tires' damping) at 200 000 log-spaced frequencies, S_y = (|H_L|² + |H_R|²) S
+    integrated by the trapezoid rule over 0.01–10 cycle/m (Newland ch. 7: uncorrelated inputs
+    add their spectra)."""
+    m, k = _reference_mk(car)
+    c = np.zeros((7, 7))
+    xs = [
+        (car.front_axle_to_cg_m, car.front_track_m / 2, car.front),
+        (car.front_axle_to_cg_m, -car.front_track_m / 2, car.front),
+        (-car.rear_axle_to_cg_m, car.rear_track_m / 2, car.rear),
+        (-car.rear_axle_to_cg_m, -car.rear_track_m / 2, car.rear),
+    ]
+    rows = []
+    for i, (x, y, axle) in enumerate(xs):
+        row = np.zeros(7)
+        row[0], row[1], row[2], row[3 + i] = 1.0, -x, y, -1.0
+        rows.append(row)
+        c += axle.damping_n_s_per_m * np.outer(row, row)
+        c[3 + i, 3 + i] += axle.tire_damping_n_s_per_m
+    f = np.geomspace(0.01 * speed, 10.0 * speed, 200_000)
+    w = 2 * np.pi * f
+    s_road = ROAD.g_m3 * 0.1**2 * speed / f**2  # S(n) = G (n/n0)^-2, S(f) = S(n)/V
+    dyn = k[None] + 1j * w[:, None, None] * c[None] - w[:, None, None] ** 2 * m[None]
+    delay = np.exp(-1j * w * car.wheelbase_m / speed)
+    totals = {"seat": 0.0, "roll": 0.0, "load_fl": 0.0}
+    for left in (True, False):
+        z0 = np.zeros((w.size, 4), dtype=complex)
+        z0[:, 0 if left else 1] = 1.0
+        z0[:, 2 if left else 3] = delay
+        kt = np.array([a.tire_rate_n_per_m for _, _, a in xs])
+        ct = np.array([a.tire_damping_n_s_per_m for _, _, a in xs])
+        force = np.zeros((w.size, 7), dtype=complex)
+        force[:, 3:] = (kt + 1j * w[:, None] * ct) * z0
+        q = np.linalg.solve(dyn, force[:, :, None])[:, :, 0]
+        x_s, y_s = seat
+        acc = -(w**2) * (q[:, 0] - x_s * q[:, 1] + y_s * q[:, 2])
+        totals["seat"] += np.trapezoid(np.abs(acc) ** 2 * s_road, f)
+        totals["roll"] += np.trapezoid(np.abs(w**2 * q[:, 2]) ** 2 * s_road, f)
+        load = (kt[0] + 1j * w * ct[0]) * (z0[:, 0] - q[:, 3])
+        totals["load_fl"] += np.trapezoid(np.abs(load) ** 2 * s_road, f)
+    return {name: math.sqrt(value) for name, value in totals.items()}
+
+
+def test_independent_tracks_against_brute_force() -> None:
+    """γ = 0 against the brute-force sum over the two tracks, within 1e-3 (the trapezoid rule on
+    both sides)."""
+    got = full_car_random_response(CAR, ROAD, 20.0, "independent", (0.3, 0.4))
+    ref = _track_reference(CAR, 20.0, (0.3, 0.4))
+    assert got.seat_acceleration_rms_m_s2 == pytest.approx(ref["seat"], rel=1e-3)
+    assert got.roll_acceleration_rms_rad_s2 == pytest.approx(ref["roll"], rel=1e-3)
+    assert got.dynamic_tire_load_rms_n[0] == pytest.approx(ref["load_fl"], rel=1e-3)
+
+
+def test_isotropic_coherency_against_the_bessel_table() -> None:
+    """γ = x K₁(x): K₁(1) = 0.6019072302 and K₁(2) = 0.1398658818 (Abramowitz & Stegun Table
+    9.8); γ → 1 at long wavelengths."""
+    b = 1.5
+    n = np.array([1.0, 2.0]) / (2 * math.pi * b)
+    np.testing.assert_allclose(
+        isotropic_coherency(n, b), [0.6019072302, 2 * 0.1398658818], rtol=1e-9
+    )
+    assert isotropic_coherency(np.array([1e-9]), b)[0] == pytest.approx(1.0, abs=1e-12)
+
+
+def test_isotropic_tracks_lie_between_independent_and_identical() -> None:
+    """The roll acceleration grows from identical (none) to isotropic to independent tracks, and
+    isotropic tracks under a tiny track tend to identical ones."""
+    roll = [
+        full_car_random_response(CAR, ROAD, 20.0, c).roll_acceleration_rms_rad_s2
+        for c in ("identical", "isotropic", "independent")
+    ]
+    assert roll[0] < roll[1] < roll[2]
+    narrow = FullCar(1200.0, 1.2, 0.55, 1.15, 1.45, 1e-4, 1e-4, FRONT, REAR)
+    a = full_car_random_response(narrow, ROAD, 20.0, "isotropic").seat_acceleration_rms_m_s2
+    b = full_car_random_response(narrow, ROAD, 20.0, "identical").seat_acceleration_rms_m_s2
+    assert a == pytest.approx(b, rel=2e-3)
+
+
+def test_the_isotropic_model_needs_an_iso_road() -> None:
+    with pytest.raises(ValueError, match="waviness 2"):
+        full_car_random_response(CAR, RoadPsd(1e-6, 1.0, 2.5, 2.5), 20.0, "isotropic")

@@ -2,7 +2,11 @@
 
 from __future__ import annotations
 
+from typing import cast
+
+from olley_shared.schemas.comfort import ComfortWords
 from olley_shared.schemas.full_car import (
+    CornerFigure,
     FullCarCorners,
     FullCarEquivalentsResponse,
     FullCarFrequencyRequest,
@@ -10,6 +14,8 @@ from olley_shared.schemas.full_car import (
     FullCarModeOut,
     FullCarModeShape,
     FullCarModesResponse,
+    FullCarRandomRequest,
+    FullCarRandomResponse,
     FullCarVehicle,
 )
 from olley_shared.schemas.half_car import Axle, HalfCarVehicle
@@ -17,7 +23,10 @@ from olley_shared.schemas.pitch_bounce import OlleyRuleOut
 
 from olley.api import convert
 from olley.api.convert import finite
+from olley.api.errors import InputError
 from olley.physics import full_car as core
+from olley.physics.comfort import comfort_rating
+from olley.physics.random_response import UndampedModeError
 
 
 def vehicle(body: FullCarVehicle) -> core.FullCar:
@@ -122,4 +131,41 @@ def frequency_answer(body: FullCarFrequencyRequest) -> FullCarFrequencyResponse:
         **curves,
         **corners,
         **loads,
+    )
+
+
+def random_answer(body: FullCarRandomRequest) -> FullCarRandomResponse:
+    """``POST /full-car/random-response``."""
+    try:
+        r = core.full_car_random_response(
+            vehicle(body.vehicle),
+            convert.psd_model(body.road),
+            body.speed_m_s,
+            body.coherence,
+            (body.seat_x_m, body.seat_y_m),
+            (body.n_min_cycles_per_m, body.n_max_cycles_per_m),
+        )
+    except UndampedModeError as error:
+        raise InputError(("body", "vehicle", "front", "damping_n_s_per_m"), str(error)) from None
+    except core.IsotropicRoadError as error:
+        raise InputError(("body", "coherence"), str(error)) from None
+
+    def corners(values: tuple[float, float, float, float], name: str) -> CornerFigure:
+        return CornerFigure(
+            **{c: finite(v, name) for c, v in zip(core.CORNERS, values, strict=True)}
+        )
+
+    weighted = finite(r.weighted_seat_acceleration_rms_m_s2, "weighted_seat_acceleration")
+    return FullCarRandomResponse(
+        seat_acceleration_rms_m_s2=finite(r.seat_acceleration_rms_m_s2, "seat_acceleration"),
+        weighted_seat_acceleration_rms_m_s2=weighted,
+        comfort=cast(ComfortWords, comfort_rating(weighted)),
+        pitch_acceleration_rms_rad_s2=finite(r.pitch_acceleration_rms_rad_s2, "pitch"),
+        roll_acceleration_rms_rad_s2=finite(r.roll_acceleration_rms_rad_s2, "roll"),
+        absorbed_power_w=finite(r.absorbed_power_w, "absorbed_power_w"),
+        suspension_travel_rms_m=corners(r.suspension_travel_rms_m, "suspension_travel"),
+        dynamic_tire_load_rms_n=corners(r.dynamic_tire_load_rms_n, "dynamic_tire_load"),
+        static_tire_load_n=corners(r.static_tire_load_n, "static_tire_load"),
+        dynamic_to_static_load_ratio=corners(r.dynamic_to_static_load_ratio, "load ratio"),
+        lift_off_probability=corners(r.lift_off_probability, "lift_off_probability"),
     )

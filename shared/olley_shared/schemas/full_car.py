@@ -9,11 +9,14 @@ from __future__ import annotations
 from pydantic import ConfigDict, Field
 from pydantic.config import JsonDict
 
+from olley_shared.schemas.comfort import ComfortWords
 from olley_shared.schemas.common import ApiModel, FrequencyGrid, curve, phase, quantity
 from olley_shared.schemas.half_car import HalfCarVehicle
 from olley_shared.schemas.pitch_bounce import OlleyRuleOut
 from olley_shared.schemas.quarter_car import QuarterCarVehicle
-from olley_shared.vocabulary import FullCarInputs, FullCarModeName
+from olley_shared.schemas.random_response import SpatialBand
+from olley_shared.schemas.road import PsdModel
+from olley_shared.vocabulary import FullCarInputs, FullCarModeName, TrackCoherence
 
 LECTURE_FULL_CAR: JsonDict = {
     "sprung_mass_kg": 1200.0,
@@ -224,3 +227,67 @@ class FullCarFrequencyResponse(ApiModel):
     )
     rear_left_dynamic_tire_load_n_per_m: list[float] = curve("Rear left dynamic tire load", "N/m")
     rear_right_dynamic_tire_load_n_per_m: list[float] = curve("Rear right dynamic tire load", "N/m")
+
+
+class FullCarRandomRequest(SpatialBand):
+    """Body of ``POST /api/v1/full-car/random-response``."""
+
+    model_config = ConfigDict(
+        json_schema_extra={
+            "examples": [
+                {
+                    "vehicle": LECTURE_FULL_CAR,
+                    "road": {"kind": "iso8608", "road_class": "C"},
+                    "speed_m_s": 20.0,
+                    "coherence": "isotropic",
+                }
+            ]
+        }
+    )
+
+    vehicle: FullCarVehicle = Field(description="The full car.")
+    road: PsdModel = Field(description='Each track\'s PSD model, chosen by "kind".')
+    speed_m_s: float = quantity("Forward speed V", "m/s", gt=0.0, le=200.0)
+    coherence: TrackCoherence = Field(
+        default="isotropic",
+        description='The left and right tracks: "identical" (the same road: the half car), '
+        '"independent" (unrelated roads of the same PSD) or "isotropic" (the two tracks of an '
+        "isotropic surface, coherency γ(n) = x K₁(x), x = 2π n t, t the mean track: Dodds & "
+        "Robson 1973, J. Sound Vib. 31(2); for roads of waviness 2 without a cut-off, as ISO "
+        "8608's). Default isotropic.",
+    )
+    seat_x_m: float = quantity(
+        "Seat position from the CG, positive forward", "m", default=0.0, ge=-20.0, le=20.0
+    )
+    seat_y_m: float = quantity(
+        "Seat position from the CG, positive to the left", "m", default=0.0, ge=-10.0, le=10.0
+    )
+
+
+class CornerFigure(ApiModel):
+    """One value per corner."""
+
+    front_left: float
+    front_right: float
+    rear_left: float
+    rear_right: float
+
+
+class FullCarRandomResponse(ApiModel):
+    """Answer of ``POST /api/v1/full-car/random-response``."""
+
+    seat_acceleration_rms_m_s2: float = Field(description="R.m.s. seat acceleration [m/s²].")
+    weighted_seat_acceleration_rms_m_s2: float = Field(
+        description="ISO 2631-1 Wk-weighted a_w at the seat [m/s²]."
+    )
+    comfort: ComfortWords = Field(description="ISO 2631-1 Annex C words for a_w.")
+    pitch_acceleration_rms_rad_s2: float = Field(description="R.m.s. pitch acceleration [rad/s²].")
+    roll_acceleration_rms_rad_s2: float = Field(description="R.m.s. roll acceleration [rad/s²].")
+    absorbed_power_w: float = Field(description="Absorbed power at the seat [W].")
+    suspension_travel_rms_m: CornerFigure = Field(description="R.m.s. travel per corner [m].")
+    dynamic_tire_load_rms_n: CornerFigure = Field(description="R.m.s. dynamic load [N].")
+    static_tire_load_n: CornerFigure = Field(description="Static load per corner [N].")
+    dynamic_to_static_load_ratio: CornerFigure = Field(description="Per corner [-].")
+    lift_off_probability: CornerFigure = Field(
+        description="P(dynamic load < −static) per corner, for a Gaussian load [-]."
+    )

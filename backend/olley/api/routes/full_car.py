@@ -11,6 +11,8 @@ from olley_shared.schemas.full_car import (
     FullCarFrequencyRequest,
     FullCarFrequencyResponse,
     FullCarModesResponse,
+    FullCarRandomRequest,
+    FullCarRandomResponse,
     FullCarVehicle,
 )
 
@@ -61,3 +63,18 @@ def frequency_response(body: FullCarFrequencyRequest, media: MediaTypeDep) -> Re
     e = e^{−jωL/V}: bounce, pitch, roll, the acceleration at the seat (x, y), and each corner's
     suspension travel and dynamic tire load."""
     return curve_response(answers.frequency_answer(body), media)
+
+
+@router.post(
+    "/random-response",
+    response_model=FullCarRandomResponse,
+    responses=ERROR_RESPONSES,
+    summary="Two parallel random tracks: comfort at the seat, roll, road holding per corner",
+)
+def random_response(body: FullCarRandomRequest) -> Response:
+    """The tracks split into their half sum and half difference, S_s = S (1 + γ)/2 and
+    S_a = S (1 − γ)/2 with γ the tracks' coherency ("identical" 1: exactly the half car,
+    "independent" 0, or "isotropic", Dodds & Robson 1973); S_y = |H_s|² S_s + |H_a|² S_a with
+    the rear wheels delayed by L/V. The seat's a_w and absorbed power, the pitch and roll
+    accelerations, and each corner's travel, dynamic tire load and lift-off probability."""
+    return json_response(answers.random_answer(body))

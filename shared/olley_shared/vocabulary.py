@@ -123,3 +123,21 @@ opposite (roll)."""
 TrackCoherence = Literal["identical", "independent", "isotropic"]
 """How the left and right tracks of a random road relate: the same road, unrelated roads of the
 same PSD, or the two tracks of an isotropic surface (Dodds & Robson 1973)."""
+
+FULL_CAR_CORNERS: Final[tuple[str, ...]] = ("front_left", "front_right", "rear_left", "rear_right")
+"""The corners of the full car, in the order of its wheels' coordinates and road inputs."""
+
+FULL_CAR_SIGNAL_NAMES: Final[tuple[str, ...]] = (
+    "bounce_m",
+    "pitch_rad",
+    "roll_rad",
+    *(f"{corner}_wheel_m" for corner in FULL_CAR_CORNERS),
+    *(f"{corner}_suspension_travel_m" for corner in FULL_CAR_CORNERS),
+    *(f"{corner}_tire_force_n" for corner in FULL_CAR_CORNERS),
+)
+"""The simulated signals of the full car: the body, the four wheels, each corner's travel and
+dynamic tire force (compression positive)."""
+
+Tracks = Literal["both", "left", "right"]
+"""Which wheels a simulated road is under: both tracks, or the left or the right wheels only (the
+other track flat)."""

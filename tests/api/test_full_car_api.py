@@ -103,6 +103,7 @@ def test_operation_ids(client: TestClient) -> None:
         "full_car_equivalents",
         "full_car_frequency_response",
         "full_car_random_response",
+        "full_car_simulate",
     }
 
 
@@ -142,3 +143,43 @@ def test_the_isotropic_model_on_another_road_is_a_422_naming_coherence(client: T
     assert response.json()["message"].startswith("body.coherence:")
     body["coherence"] = "independent"
     assert client.post("/api/v1/full-car/random-response", json=body).status_code == 200
+
+
+def test_simulate_is_the_cores_with_csv_and_caps(client: TestClient) -> None:
+    """A left-only bump: the answer is the core's (itself checked against solve_ivp and the half
+    car), fits its schema, has a CSV of the per-sample columns, and the sample cap is a 422."""
+    from olley.physics.roads import CosineBump
+    from olley.physics.simulation import simulate_full_car
+    from olley_shared.schemas.full_car import FullCarSimulationResponse
+
+    body = {
+        "vehicle": LECTURE_FULL_CAR,
+        "tracks": "left",
+        "speed_m_s": 10.0,
+        "duration_s": 1.5,
+        "road": {"kind": "bump", "height_m": 0.05, "length_m": 0.5, "start_m": 2.0},
+    }
+    data = client.post("/api/v1/full-car/simulate", json=body).json()
+    FullCarSimulationResponse.model_validate(data)
+    core = simulate_full_car(_core(), CosineBump(0.05, 0.5, 2.0), 10.0, 1.5, "left")
+    np.testing.assert_allclose(data["roll_rad"], core.signals["roll_rad"], rtol=1e-12, atol=1e-300)
+    assert data["extremes"]["roll_rad"]["maximum"] == pytest.approx(
+        core.extremes["roll_rad"].maximum
+    )
+    lines = client.post(
+        "/api/v1/full-car/simulate", json=body, headers={"Accept": "text/csv"}
+    ).text.splitlines()
+    assert lines[0].split(",")[:7] == [
+        "time_s",
+        "front_distance_m",
+        "road_front_m",
+        "road_rear_m",
+        "bounce_m",
+        "pitch_rad",
+        "roll_rad",
+    ]
+    assert len(lines) == 1 + len(data["time_s"])
+    over = client.post(
+        "/api/v1/full-car/simulate", json={**body, "duration_s": 100.0, "time_step_s": 0.001}
+    )
+    assert over.status_code == 422 and over.json()["message"].startswith("body.duration_s:")

@@ -23,6 +23,9 @@ from olley.physics.full_car import (
 from olley.physics.half_car import half_car_response, static_axle_loads_n
 from olley.physics.random_response import half_car_random_response
 from olley.physics.road_psd import RoadPsd, iso8608_psd
+from olley.physics.roads import CosineBump
+from olley.physics.simulation import simulate_full_car, simulate_half_car
+from scipy.integrate import solve_ivp
 
 FRONT = FullCarAxle(40.0, 22_000.0, 1_500.0, 200_000.0, 50.0, 15_000.0)
 REAR = FullCarAxle(38.0, 26_000.0, 1_400.0, 210_000.0, 40.0, 5_000.0)
@@ -66,6 +69,24 @@ def _reference_mk(car: FullCar) -> tuple[np.ndarray, np.ndarray]:
         ]
     )
     return m, k
+
+
+def _reference_c(car: FullCar) -> np.ndarray:
+    """C written as _reference_mk's K with the dampers (no damping in the bars) and the tires'
+    damping."""
+    corners = [
+        (car.front_axle_to_cg_m, car.front_track_m / 2, car.front),
+        (car.front_axle_to_cg_m, -car.front_track_m / 2, car.front),
+        (-car.rear_axle_to_cg_m, car.rear_track_m / 2, car.rear),
+        (-car.rear_axle_to_cg_m, -car.rear_track_m / 2, car.rear),
+    ]
+    c = np.zeros((7, 7))
+    for i, (x, y, axle) in enumerate(corners):
+        row = np.zeros(7)
+        row[0], row[1], row[2], row[3 + i] = 1.0, -x, y, -1.0
+        c += axle.damping_n_s_per_m * np.outer(row, row)
+        c[3 + i, 3 + i] += axle.tire_damping_n_s_per_m
+    return c
 
 
 def test_undamped_modes_equal_an_m_k_model_written_here() -> None:
@@ -327,3 +348,79 @@ def test_isotropic_tracks_lie_between_independent_and_identical() -> None:
 def test_the_isotropic_model_needs_an_iso_road() -> None:
     with pytest.raises(ValueError, match="waviness 2"):
         full_car_random_response(CAR, RoadPsd(1e-6, 1.0, 2.5, 2.5), 20.0, "isotropic")
+
+
+# --- time response --------------------------------------------------------------------------
+
+BUMP = CosineBump(0.05, 0.5, 2.0)
+
+
+def test_a_road_under_both_tracks_is_the_half_cars_simulation() -> None:
+    """Both tracks: every signal equals the half car of /equivalents (a corner's tire force half
+    its axle's) to 1e-9 of its peak, and the body does not roll."""
+    full = simulate_full_car(CAR, BUMP, 10.0, 2.0, "both")
+    half = simulate_half_car(full_car_equivalents(CAR).half_car, BUMP, 10.0, 2.0)
+    pairs = [
+        (full.signals["bounce_m"], half.bounce_m),
+        (full.signals["pitch_rad"], half.pitch_rad),
+        (full.signals["front_right_suspension_travel_m"], half.front_suspension_travel_m),
+        (2 * full.signals["rear_left_tire_force_n"], half.rear_tire_force_n),
+    ]
+    for got, expected in pairs:
+        assert np.max(np.abs(got - expected)) <= 1e-9 * np.max(np.abs(expected))
+    assert np.max(np.abs(full.signals["roll_rad"])) < 1e-12
+
+
+def test_left_and_right_add_up_to_both_and_a_left_bump_rolls_left_up() -> None:
+    """Linearity: the left-only and right-only runs add up to the both-tracks run (1e-12 of its
+    peak); a bump under the left wheels lifts the left side first (φ > 0) and by symmetry the
+    right-only run rolls the other way."""
+    both = simulate_full_car(CAR, BUMP, 10.0, 2.0, "both")
+    left = simulate_full_car(CAR, BUMP, 10.0, 2.0, "left")
+    right = simulate_full_car(CAR, BUMP, 10.0, 2.0, "right")
+    for name in ("bounce_m", "front_left_tire_force_n", "rear_right_suspension_travel_m"):
+        total = left.signals[name] + right.signals[name]
+        assert np.max(np.abs(total - both.signals[name])) <= 1e-12 * np.max(
+            np.abs(both.signals[name])
+        )
+    np.testing.assert_allclose(left.signals["roll_rad"], -right.signals["roll_rad"], atol=1e-15)
+    assert left.extremes["roll_rad"].maximum > 1e-3
+    roll = left.signals["roll_rad"]
+    first = int(np.argmax(np.abs(roll) > 1e-5))
+    assert roll[first] > 0.0
+
+
+def test_a_left_bump_against_solve_ivp_on_the_continuous_road() -> None:
+    """The left-only run at 20 ms samples against ``scipy.integrate.solve_ivp`` of
+    M q̈ + C q̇ + K q = K_0 z_0 with M, K written in this module and the continuous bump under the
+    left wheels (max step 20 µs): within 1e-6 of each signal's peak at every sample."""
+    m, k = _reference_mk(CAR)
+    c = _reference_c(CAR)
+    kt = np.array([CAR.front.tire_rate_n_per_m] * 2 + [CAR.rear.tire_rate_n_per_m] * 2)
+    ct = np.array([CAR.front.tire_damping_n_s_per_m] * 2 + [CAR.rear.tire_damping_n_s_per_m] * 2)
+    speed, length = 10.0, CAR.wheelbase_m
+
+    def road(x: float) -> tuple[float, float]:
+        if 2.0 <= x <= 2.5:
+            phase = 2 * math.pi * (x - 2.0) / 0.5
+            return 0.025 * (1 - math.cos(phase)), 0.025 * 2 * math.pi / 0.5 * math.sin(phase)
+        return 0.0, 0.0
+
+    def rhs(t: float, state: np.ndarray) -> np.ndarray:
+        q, v = state[:7], state[7:]
+        front, front_rate = road(speed * t)
+        rear, rear_rate = road(speed * t - length)
+        z0 = np.array([front, 0.0, rear, 0.0])
+        dz0 = np.array([front_rate, 0.0, rear_rate, 0.0]) * speed
+        force = np.zeros(7)
+        force[3:] = kt * z0 + ct * dz0
+        return np.concatenate([v, np.linalg.solve(m, force - c @ v - k @ q)])
+
+    times = np.arange(0, 2.0 + 1e-9, 0.02)
+    reference = solve_ivp(
+        rhs, (0, 2.0), np.zeros(14), t_eval=times, max_step=2e-5, rtol=1e-10, atol=1e-12
+    )
+    got = simulate_full_car(CAR, BUMP, speed, 2.0, "left", time_step_s=0.02)
+    for index, name in ((2, "roll_rad"), (0, "bounce_m"), (3, "front_left_wheel_m")):
+        expected = reference.y[index]
+        assert np.max(np.abs(got.signals[name] - expected)) <= 1e-6 * np.max(np.abs(expected))

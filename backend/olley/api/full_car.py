@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import cast
+from typing import Any, cast
 
 from olley_shared.schemas.comfort import ComfortWords
 from olley_shared.schemas.full_car import (
@@ -16,6 +16,7 @@ from olley_shared.schemas.full_car import (
     FullCarModesResponse,
     FullCarRandomRequest,
     FullCarRandomResponse,
+    FullCarSimulationRequest,
     FullCarVehicle,
 )
 from olley_shared.schemas.half_car import Axle, HalfCarVehicle
@@ -27,6 +28,8 @@ from olley.api.errors import InputError
 from olley.physics import full_car as core
 from olley.physics.comfort import comfort_rating
 from olley.physics.random_response import UndampedModeError
+from olley.physics.roads import ImpulsiveStepError
+from olley.physics.simulation import simulate_full_car
 
 
 def vehicle(body: FullCarVehicle) -> core.FullCar:
@@ -169,3 +172,41 @@ def random_answer(body: FullCarRandomRequest) -> FullCarRandomResponse:
         dynamic_to_static_load_ratio=corners(r.dynamic_to_static_load_ratio, "load ratio"),
         lift_off_probability=corners(r.lift_off_probability, "lift_off_probability"),
     )
+
+
+def simulation_answer(body: FullCarSimulationRequest) -> dict[str, Any]:
+    """``POST /full-car/simulate`` (the server's sample cap is the route's to check): a dict by
+    the response model's fields (the signals' lists are many; built once, not validated twice)."""
+    try:
+        r = simulate_full_car(
+            vehicle(body.vehicle),
+            convert.road(body.road),
+            body.speed_m_s,
+            body.duration_s,
+            body.tracks,
+            body.time_step_s,
+            body.start_distance_m,
+        )
+    except ImpulsiveStepError as error:
+        raise InputError(("body", "road", "rise_length_m"), str(error)) from None
+    out: dict[str, Any] = {
+        name: convert.finite_list(getattr(r, name), name)
+        for name in ("time_s", "front_distance_m", "road_front_m", "road_rear_m")
+    }
+    out.update({name: convert.finite_list(v, name) for name, v in r.signals.items()})
+    out.update({f"{c}_lift_off": r.lift_off[c].tolist() for c in core.CORNERS})
+    out["tracks"] = r.tracks
+    out["static_tire_load_n"] = dict(zip(core.CORNERS, r.static_loads_n, strict=True))
+    out["lift_off_time_s"] = {
+        c: convert.optional_finite(r.lift_off_time_s[c]) for c in core.CORNERS
+    }
+    out["extremes"] = {
+        name: {
+            "minimum": finite(e.minimum, name),
+            "maximum": finite(e.maximum, name),
+            "time_of_minimum_s": finite(e.time_of_minimum_s, name),
+            "time_of_maximum_s": finite(e.time_of_maximum_s, name),
+        }
+        for name, e in r.extremes.items()
+    }
+    return out

@@ -39,6 +39,7 @@ import numpy as np
 import scipy.linalg
 from numpy.typing import ArrayLike, NDArray
 from olley_shared.vocabulary import (
+    FULL_CAR_CORNERS,
     FULL_CAR_MODE_NAMES,
     FullCarInputs,
     FullCarModeName,
@@ -67,7 +68,7 @@ FloatArray = NDArray[np.float64]
 MODE_NAMES: Final[tuple[FullCarModeName, ...]] = FULL_CAR_MODE_NAMES
 """The names of the modes, in the order of :func:`_characters`'s energy rows."""
 
-CORNERS: Final[tuple[str, ...]] = ("front_left", "front_right", "rear_left", "rear_right")
+CORNERS: Final[tuple[str, ...]] = FULL_CAR_CORNERS
 """The corners, in the order of the wheels' coordinates and of the road inputs."""
 
 STATE_NAMES: Final[tuple[str, ...]] = (

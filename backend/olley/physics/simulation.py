@@ -38,15 +38,27 @@ from __future__ import annotations
 import bisect
 import itertools
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import NamedTuple
 
 import numpy as np
 import scipy.linalg
 from numpy.typing import NDArray
-from olley_shared.vocabulary import MAX_SIMULATION_SAMPLES
+from olley_shared.vocabulary import (
+    FULL_CAR_CORNERS,
+    FULL_CAR_SIGNAL_NAMES,
+    MAX_SIMULATION_SAMPLES,
+    Tracks,
+)
 
 from olley.physics._checks import finite, positive
+from olley.physics.full_car import (
+    FullCar,
+    full_car_matrices,
+    full_car_state_space,
+    static_corner_loads_n,
+)
 from olley.physics.half_car import (
     HalfCar,
     half_car_matrices,
@@ -973,6 +985,104 @@ def _inner_grid(
     return max(1, min(cap, math.ceil(time_step_s / target - 1e-9)))
 
 
+@dataclass(frozen=True)
+class _Simulated:
+    """What :func:`_simulate` gives: the samples, the road, the outputs and their extremes."""
+
+    time_s: FloatArray
+    front_distance_m: FloatArray
+    road_front_m: FloatArray
+    road_rear_m: FloatArray
+    outputs: FloatArray
+    lowest: FloatArray
+    highest: FloatArray
+    t_low: FloatArray
+    t_high: FloatArray
+    flags: BoolArray
+    lift_off: list[float | None]
+
+
+def _simulate(
+    model: _Model,
+    static_state: Callable[[FloatArray], FloatArray],
+    road: Road,
+    tire_damped: bool,
+    wheelbase_m: float,
+    speed_m_s: float,
+    duration_s: float,
+    time_step_s: float,
+    start_distance_m: float,
+    floors: FloatArray,
+) -> _Simulated:
+    """Drive a model with two road inputs, the front wheels' road and the rear wheels' (the same
+    road L later), exactly: the engine of :func:`simulate_half_car` and :func:`simulate_full_car`.
+
+    ``static_state`` maps the road under the (front, rear) wheels at t = 0 to the static
+    displacements q (the first half of the state); ``floors`` are the outputs' lift-off bounds.
+    """
+    positive("speed_m_s", speed_m_s)
+    positive("duration_s", duration_s)
+    positive("time_step_s", time_step_s)
+    finite("start_distance_m", start_distance_m)
+    steps = duration_s / time_step_s
+    if steps < 1.0 - 1e-9:
+        raise ValueError("duration_s must be at least one time_step_s")
+    if not steps + 1e-9 < MAX_SIMULATION_SAMPLES:
+        raise ValueError(
+            f"duration_s/time_step_s + 1 = {math.floor(steps + 1e-9) + 1} samples exceeds the "
+            f"limit of {MAX_SIMULATION_SAMPLES}; use a longer time step or a shorter duration"
+        )
+    samples = math.floor(steps + 1e-9) + 1
+    pieces = road_pieces(road)
+    if isinstance(road, Step) and tire_damped and pieces is not None and len(pieces) == 2:
+        raise ImpulsiveStepError()
+
+    time_s = np.arange(samples, dtype=np.float64) * time_step_s
+    front_distance = start_distance_m + speed_m_s * time_s
+    road_front = road_elevation_m(road, front_distance)
+    road_rear = road_elevation_m(road, front_distance - wheelbase_m)
+    wheels = [start_distance_m, start_distance_m - wheelbase_m]
+    per_sample = _inner_grid(model, pieces, speed_m_s, samples, time_step_s)
+    inner_step = time_step_s / per_sample
+    n = model.a.shape[0] // 2
+    with np.errstate(over="ignore", invalid="ignore"):  # checked below
+        x0 = np.zeros(2 * n)
+        x0[:n] = static_state(np.array([road_front[0], road_rear[0]]))
+        if pieces is None:
+            assert isinstance(road, SampledProfile)
+            run = _sampled_run(model, road, wheels, speed_m_s, x0, samples, inner_step, per_sample)
+        else:
+            run = _analytic_run(
+                model, pieces, wheels, speed_m_s, x0, samples, inner_step, per_sample
+            )
+        inputs = np.concatenate(
+            [np.stack([road_front, road_rear], axis=1), run.road_velocity], axis=1
+        )
+        outputs = run.states @ model.c.T + inputs @ model.d.T
+        lowest, highest, t_low, t_high, flags, lift_off = _extremes(model, run, floors, samples)
+    if not (
+        np.all(np.isfinite(run.states))
+        and np.all(np.isfinite(outputs))
+        and np.all(np.isfinite(lowest))
+        and np.all(np.isfinite(highest))
+    ):
+        raise ValueError("the simulated response overflows a float; use less extreme values")
+    flags[0] = outputs[0] < floors  # the first sample: the state itself, no step before it
+    return _Simulated(
+        time_s,
+        front_distance,
+        road_front,
+        road_rear,
+        outputs,
+        lowest,
+        highest,
+        t_low,
+        t_high,
+        flags,
+        lift_off,
+    )
+
+
 def simulate_half_car(
     car: HalfCar,
     road: Road,
@@ -1043,64 +1153,43 @@ def simulate_half_car(
     "wheelbase filtering" (rear input delayed by L/V, Gillespie Fig 5.29); Wong Fig 7.3 and
     Fig 7.7; Van Loan (1978) for the discretisation.
     """
-    positive("speed_m_s", speed_m_s)
-    positive("duration_s", duration_s)
-    positive("time_step_s", time_step_s)
-    finite("start_distance_m", start_distance_m)
-    steps = duration_s / time_step_s
-    if steps < 1.0 - 1e-9:
-        raise ValueError("duration_s must be at least one time_step_s")
-    if not steps + 1e-9 < MAX_SIMULATION_SAMPLES:
-        raise ValueError(
-            f"duration_s/time_step_s + 1 = {math.floor(steps + 1e-9) + 1} samples exceeds the "
-            f"limit of {MAX_SIMULATION_SAMPLES}; use a longer time step or a shorter duration"
-        )
-    samples = math.floor(steps + 1e-9) + 1
-    pieces = road_pieces(road)
     tire_damped = car.front.tire_damping_n_s_per_m > 0.0 or car.rear.tire_damping_n_s_per_m > 0.0
-    if isinstance(road, Step) and tire_damped and pieces is not None and len(pieces) == 2:
-        raise ImpulsiveStepError()
-
-    time_s = np.arange(samples, dtype=np.float64) * time_step_s
-    front_distance = start_distance_m + speed_m_s * time_s
-    road_front = road_elevation_m(road, front_distance)
-    road_rear = road_elevation_m(road, front_distance - car.wheelbase_m)
-
     a, b, c, d = half_car_state_space(car)
     model = _Model(a, b, c[: len(SIGNAL_NAMES)], d[: len(SIGNAL_NAMES)])
-    wheels = [start_distance_m, start_distance_m - car.wheelbase_m]
-    per_sample = _inner_grid(model, pieces, speed_m_s, samples, time_step_s)
-    inner_step = time_step_s / per_sample
     mats = half_car_matrices(car)
     front_static, rear_static = static_axle_loads_n(car)
     floors = np.full(len(SIGNAL_NAMES), -np.inf)
     floors[6], floors[7] = -front_static, -rear_static
-    with np.errstate(over="ignore", invalid="ignore"):  # checked below
-        x0 = np.zeros(8)
-        x0[:4] = np.linalg.solve(
-            mats.stiffness, mats.road_stiffness @ [road_front[0], road_rear[0]]
-        )
-        if pieces is None:
-            assert isinstance(road, SampledProfile)
-            run = _sampled_run(model, road, wheels, speed_m_s, x0, samples, inner_step, per_sample)
-        else:
-            run = _analytic_run(
-                model, pieces, wheels, speed_m_s, x0, samples, inner_step, per_sample
-            )
-        inputs = np.concatenate(
-            [np.stack([road_front, road_rear], axis=1), run.road_velocity], axis=1
-        )
-        outputs = run.states @ model.c.T + inputs @ model.d.T
-        lowest, highest, t_low, t_high, flags, lift_off = _extremes(model, run, floors, samples)
-    if not (
-        np.all(np.isfinite(run.states))
-        and np.all(np.isfinite(outputs))
-        and np.all(np.isfinite(lowest))
-        and np.all(np.isfinite(highest))
-    ):
-        raise ValueError("the simulated response overflows a float; use less extreme values")
+    run = _simulate(
+        model,
+        lambda z0: np.asarray(
+            np.linalg.solve(mats.stiffness, mats.road_stiffness @ z0), dtype=np.float64
+        ),
+        road,
+        tire_damped,
+        car.wheelbase_m,
+        speed_m_s,
+        duration_s,
+        time_step_s,
+        start_distance_m,
+        floors,
+    )
+    time_s, front_distance, road_front, road_rear = (
+        run.time_s,
+        run.front_distance_m,
+        run.road_front_m,
+        run.road_rear_m,
+    )
+    outputs, lowest, highest, t_low, t_high, flags, lift_off = (
+        run.outputs,
+        run.lowest,
+        run.highest,
+        run.t_low,
+        run.t_high,
+        run.flags,
+        run.lift_off,
+    )
     signals = {name: outputs[:, k].copy() for k, name in enumerate(SIGNAL_NAMES)}
-    flags[0] = outputs[0] < floors
     return HalfCarSimulation(
         time_s=time_s,
         front_distance_m=front_distance,
@@ -1119,4 +1208,153 @@ def simulate_half_car(
         },
         front_lift_off_time_s=lift_off[6],
         rear_lift_off_time_s=lift_off[7],
+    )
+
+
+@dataclass(frozen=True)
+class FullCarSimulation:
+    """Time history of the full car driving with a road under one or both tracks.
+
+    Attributes
+    ----------
+    time_s, front_distance_m : ndarray
+        As :class:`HalfCarSimulation`'s.
+    road_front_m, road_rear_m : ndarray
+        The road under the front wheels (x_f) and the rear wheels (x_f − L) of its track(s) [m].
+    tracks : {"both", "left", "right"}
+        Which wheels the road is under.
+    signals : dict of str to ndarray
+        Each signal of :data:`FULL_CAR_SIGNAL_NAMES` at the samples.
+    static_loads_n : tuple of 4 float
+        Each corner's static tire load [N].
+    lift_off : dict of str to ndarray of bool
+        Per corner: the tire left the ground in the step that ends at the sample.
+    lift_off_time_s : dict of str to float or None
+        Per corner: when the tire first leaves the ground [s].
+    extremes : dict of str to SignalExtremes
+        Each signal's extremes over the continuous time.
+    """
+
+    time_s: FloatArray
+    front_distance_m: FloatArray
+    road_front_m: FloatArray
+    road_rear_m: FloatArray
+    tracks: Tracks
+    signals: dict[str, FloatArray]
+    static_loads_n: tuple[float, float, float, float]
+    lift_off: dict[str, BoolArray]
+    lift_off_time_s: dict[str, float | None]
+    extremes: dict[str, SignalExtremes]
+
+
+TRACK_INPUTS: dict[str, tuple[tuple[float, float], ...]] = {
+    "both": ((1.0, 0.0), (1.0, 0.0), (0.0, 1.0), (0.0, 1.0)),
+    "left": ((1.0, 0.0), (0.0, 0.0), (0.0, 1.0), (0.0, 0.0)),
+    "right": ((0.0, 0.0), (1.0, 0.0), (0.0, 0.0), (0.0, 1.0)),
+}
+"""For each choice of tracks, the corners' roads from the (front, rear) road inputs."""
+
+
+def simulate_full_car(
+    car: FullCar,
+    road: Road,
+    speed_m_s: float,
+    duration_s: float,
+    tracks: Tracks = "both",
+    time_step_s: float = 0.005,
+    start_distance_m: float = 0.0,
+) -> FullCarSimulation:
+    """Simulate the full car driving over a road under both tracks, or one (the other flat).
+
+    Parameters
+    ----------
+    car : FullCar
+        The vehicle.
+    road : Road
+        Bump, pothole, step, sine or sampled profile (as :func:`simulate_half_car`).
+    speed_m_s, duration_s, time_step_s, start_distance_m : float
+        As :func:`simulate_half_car`.
+    tracks : {"both", "left", "right"}
+        The wheels the road is under; "left" puts a bump under the left wheels only.
+
+    Returns
+    -------
+    FullCarSimulation
+
+    Notes
+    -----
+    The front wheels meet the road at x_f, the rear wheels L later; each corner's road is the
+    front or the rear input or nothing (:data:`TRACK_INPUTS`), so the full car's state space
+    ẋ = A x + B u (:func:`olley.physics.full_car.full_car_state_space`) with its input columns
+    combined is driven by the same two inputs as the half car, by the same exact engine
+    (:func:`_simulate`): exact at every sample for an analytic road whatever the time step, a
+    profile linear between its own samples, extremes and lift-off found between the samples.
+    With the road under both tracks a symmetric car does not roll and equals the half car of
+    :func:`olley.physics.full_car.full_car_equivalents`.
+
+    References
+    ----------
+    Wong Fig 7.3; lecture "Pitch and bounce" (a vehicle passing over a bump, Gillespie Fig 5.35);
+    Van Loan (1978).
+    """
+    if tracks not in TRACK_INPUTS:
+        raise ValueError('tracks must be "both", "left" or "right"')
+    combo = np.array(TRACK_INPUTS[tracks])  # (corner, input)
+    a, b = full_car_state_space(car)
+    mats = full_car_matrices(car)
+    corners = car.corners()
+    k_t = np.array([axle.tire_rate_n_per_m for _, _, axle, _ in corners])
+    c_t = np.array([axle.tire_damping_n_s_per_m for _, _, axle, _ in corners])
+    c = np.zeros((15, 14))
+    d = np.zeros((15, 8))
+    c[:7, :7] = np.eye(7)
+    c[7:11, :7] = mats.deflection
+    for i in range(4):
+        c[11 + i, 3 + i], c[11 + i, 10 + i] = -k_t[i], -c_t[i]
+        d[11 + i, i], d[11 + i, 4 + i] = k_t[i], c_t[i]
+    model = _Model(
+        a,
+        np.concatenate([b[:, :4] @ combo, b[:, 4:] @ combo], axis=1),
+        c,
+        np.concatenate([d[:, :4] @ combo, d[:, 4:] @ combo], axis=1),
+    )
+    static = static_corner_loads_n(car)
+    floors = np.full(15, -np.inf)
+    floors[11:] = -static
+    tire_damped = bool(np.any(c_t > 0.0))
+    run = _simulate(
+        model,
+        lambda z0: np.asarray(
+            np.linalg.solve(mats.stiffness, mats.road_stiffness @ (combo @ z0)), dtype=np.float64
+        ),
+        road,
+        tire_damped,
+        car.wheelbase_m,
+        speed_m_s,
+        duration_s,
+        time_step_s,
+        start_distance_m,
+        floors,
+    )
+    names = FULL_CAR_SIGNAL_NAMES
+    corner_names = FULL_CAR_CORNERS
+    return FullCarSimulation(
+        time_s=run.time_s,
+        front_distance_m=run.front_distance_m,
+        road_front_m=run.road_front_m,
+        road_rear_m=run.road_rear_m,
+        tracks=tracks,
+        signals={name: run.outputs[:, k].copy() for k, name in enumerate(names)},
+        static_loads_n=(float(static[0]), float(static[1]), float(static[2]), float(static[3])),
+        lift_off={corner: run.flags[:, 11 + i].copy() for i, corner in enumerate(corner_names)},
+        lift_off_time_s={corner: run.lift_off[11 + i] for i, corner in enumerate(corner_names)},
+        extremes={
+            name: SignalExtremes(
+                float(run.lowest[k]),
+                float(run.highest[k]),
+                float(run.t_low[k]),
+                float(run.t_high[k]),
+            )
+            for k, name in enumerate(names)
+        },
     )

@@ -6,17 +6,25 @@ half car's axles hold both wheels); ``/full-car/equivalents`` gives the half car
 
 from __future__ import annotations
 
-from pydantic import ConfigDict, Field
+from typing import Any
+
+from pydantic import ConfigDict, Field, create_model
 from pydantic.config import JsonDict
 
 from olley_shared.schemas.comfort import ComfortWords
 from olley_shared.schemas.common import ApiModel, FrequencyGrid, curve, phase, quantity
-from olley_shared.schemas.half_car import HalfCarVehicle
+from olley_shared.schemas.half_car import HalfCarVehicle, SignalExtremesOut, SimulationRun
 from olley_shared.schemas.pitch_bounce import OlleyRuleOut
 from olley_shared.schemas.quarter_car import QuarterCarVehicle
 from olley_shared.schemas.random_response import SpatialBand
 from olley_shared.schemas.road import PsdModel
-from olley_shared.vocabulary import FullCarInputs, FullCarModeName, TrackCoherence
+from olley_shared.vocabulary import (
+    FULL_CAR_SIGNAL_NAMES,
+    FullCarInputs,
+    FullCarModeName,
+    TrackCoherence,
+    Tracks,
+)
 
 LECTURE_FULL_CAR: JsonDict = {
     "sprung_mass_kg": 1200.0,
@@ -291,3 +299,65 @@ class FullCarRandomResponse(ApiModel):
     lift_off_probability: CornerFigure = Field(
         description="P(dynamic load < −static) per corner, for a Gaussian load [-]."
     )
+
+
+class FullCarSimulationRequest(SimulationRun):
+    """Body of ``POST /api/v1/full-car/simulate``: the full car over a road under one or both
+    tracks."""
+
+    model_config = ConfigDict(
+        json_schema_extra={
+            "examples": [
+                {
+                    "vehicle": LECTURE_FULL_CAR,
+                    "road": {"kind": "bump", "height_m": 0.05, "length_m": 0.5, "start_m": 2.0},
+                    "tracks": "left",
+                    "speed_m_s": 10.0,
+                    "duration_s": 2.0,
+                    "time_step_s": 0.005,
+                }
+            ]
+        }
+    )
+
+    vehicle: FullCarVehicle = Field(description="The full car.")
+    tracks: Tracks = Field(
+        default="both",
+        description='"both" (the road under both tracks: the half car), "left" or "right" (the '
+        "road under those wheels only, the other track flat: a one-sided bump rolls the body). "
+        'Default "both".',
+    )
+
+
+def _signal_lists() -> dict[str, Any]:
+    return {
+        name: (list[float], Field(description=f"{name} at each sample, a deviation from static."))
+        for name in FULL_CAR_SIGNAL_NAMES
+    }
+
+
+class _FullCarSimulationBase(ApiModel):
+    time_s: list[float] = Field(description="Sample times t_k = k h [s].")
+    front_distance_m: list[float] = Field(description="Front wheels' position x_f [m].")
+    road_front_m: list[float] = Field(description="The road under the front wheels [m].")
+    road_rear_m: list[float] = Field(description="The road under the rear wheels (x_f − L) [m].")
+    front_left_lift_off: list[bool] = Field(description="The front left tire left the ground.")
+    front_right_lift_off: list[bool] = Field(description="The front right tire left the ground.")
+    rear_left_lift_off: list[bool] = Field(description="The rear left tire left the ground.")
+    rear_right_lift_off: list[bool] = Field(description="The rear right tire left the ground.")
+    tracks: Tracks = Field(description="Which wheels the road was under.")
+    static_tire_load_n: CornerFigure = Field(description="Static load per corner [N].")
+    lift_off_time_s: dict[str, float | None] = Field(
+        description="Per corner, when the tire first leaves the ground [s]; null if never."
+    )
+    extremes: dict[str, SignalExtremesOut] = Field(
+        description="Each signal's extremes over the continuous time, found between the samples."
+    )
+
+
+FullCarSimulationResponse: type[_FullCarSimulationBase] = create_model(
+    "FullCarSimulationResponse",
+    __base__=_FullCarSimulationBase,
+    __doc__="Answer of ``POST /api/v1/full-car/simulate``.",
+    **_signal_lists(),
+)

@@ -379,31 +379,10 @@ RoadInput = Annotated[
 """Any road input of the simulation, chosen by its ``kind``."""
 
 
-class HalfCarSimulationRequest(ApiModel):
-    """Body of ``POST /api/v1/half-car/simulate``: the half car driving over a road."""
+class SimulationRun(ApiModel):
+    """A drive over a road at constant speed: what ``/half-car/simulate`` and
+    ``/full-car/simulate`` share (the road, the speed, the time step and the duration)."""
 
-    model_config = ConfigDict(
-        json_schema_extra={
-            "examples": [
-                {
-                    "vehicle": LECTURE_HALF_CAR,
-                    "road": {"kind": "bump", "height_m": 0.05, "length_m": 0.5, "start_m": 5.0},
-                    "speed_m_s": 10.0,
-                    "duration_s": 3.0,
-                    "time_step_s": 0.005,
-                },
-                {
-                    "vehicle": LECTURE_HALF_CAR,
-                    "road": {"kind": "sine", "amplitude_m": 0.01, "wavelength_m": 10.0},
-                    "speed_m_s": 10.0,
-                    "duration_s": 5.0,
-                    "time_step_s": 0.005,
-                },
-            ]
-        }
-    )
-
-    vehicle: HalfCarVehicle = Field(description="The half car.")
     road: RoadInput = Field(description='The road input, chosen by "kind".')
     speed_m_s: float = quantity("Forward speed V", "m/s", gt=0.0, le=200.0)
     time_step_s: float = quantity(
@@ -434,6 +413,33 @@ class HalfCarSimulationRequest(ApiModel):
                 "samples; shorten duration_s or lengthen time_step_s"
             )
         return value
+
+
+class HalfCarSimulationRequest(SimulationRun):
+    """Body of ``POST /api/v1/half-car/simulate``: the half car driving over a road."""
+
+    model_config = ConfigDict(
+        json_schema_extra={
+            "examples": [
+                {
+                    "vehicle": LECTURE_HALF_CAR,
+                    "road": {"kind": "bump", "height_m": 0.05, "length_m": 0.5, "start_m": 5.0},
+                    "speed_m_s": 10.0,
+                    "duration_s": 3.0,
+                    "time_step_s": 0.005,
+                },
+                {
+                    "vehicle": LECTURE_HALF_CAR,
+                    "road": {"kind": "sine", "amplitude_m": 0.01, "wavelength_m": 10.0},
+                    "speed_m_s": 10.0,
+                    "duration_s": 5.0,
+                    "time_step_s": 0.005,
+                },
+            ]
+        }
+    )
+
+    vehicle: HalfCarVehicle = Field(description="The half car.")
 
 
 class SignalExtremesOut(ApiModel):

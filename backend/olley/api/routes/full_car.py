@@ -13,12 +13,23 @@ from olley_shared.schemas.full_car import (
     FullCarModesResponse,
     FullCarRandomRequest,
     FullCarRandomResponse,
+    FullCarSimulationRequest,
+    FullCarSimulationResponse,
     FullCarVehicle,
 )
 
 from olley.api import full_car as answers
-from olley.api.deps import MediaTypeDep
-from olley.api.responses import CURVE_RESPONSES, ERROR_RESPONSES, curve_response, json_response
+from olley.api.deps import MediaTypeDep, SettingsDep
+from olley.api.responses import (
+    CSV,
+    CURVE_RESPONSES,
+    ERROR_RESPONSES,
+    csv_response,
+    curve_response,
+    json_response,
+    raw_json_response,
+)
+from olley.api.routes.half_car import check_samples
 
 router = APIRouter(prefix="/full-car", tags=["full car"])
 
@@ -78,3 +89,25 @@ def random_response(body: FullCarRandomRequest) -> Response:
     the rear wheels delayed by L/V. The seat's a_w and absorbed power, the pitch and roll
     accelerations, and each corner's travel, dynamic tire load and lift-off probability."""
     return json_response(answers.random_answer(body))
+
+
+@router.post(
+    "/simulate",
+    response_model=FullCarSimulationResponse,
+    responses=CURVE_RESPONSES,
+    summary="Time response over a road under one or both tracks (JSON or CSV)",
+)
+def simulate(
+    body: FullCarSimulationRequest, media: MediaTypeDep, settings: SettingsDep
+) -> Response:
+    """The road (bump, pothole, step, sine, samples or random, as for the half car) under both
+    tracks or under the left or the right wheels only: exact at every sample for an analytic road
+    whatever ``time_step_s`` (the half car's engine), each signal's extremes and each tire's
+    lift-off found between the samples. Under both tracks a symmetric car equals the half car of
+    ``/full-car/equivalents``; a one-sided bump rolls it. CSV holds the per-sample columns."""
+    check_samples(settings, body.duration_s, body.time_step_s, ("body", "duration_s"))
+    answer = answers.simulation_answer(body)
+    if media == CSV:
+        columns = {k: v for k, v in answer.items() if isinstance(v, list)}
+        return csv_response(columns)
+    return raw_json_response(answer)

@@ -199,11 +199,11 @@ def simulate(
     its sample. A step rises over ``rise_length_m`` (default 0.1 m, a tire's contact length);
     a zero rise on a tire with damping has no finite tire force: 422. Over the sample cap: 422.
     CSV (``Accept: text/csv``) holds the per-time-step columns, lift-off as 1/0."""
-    _check_samples(settings, body.duration_s, body.time_step_s, ("body", "duration_s"))
+    check_samples(settings, body.duration_s, body.time_step_s, ("body", "duration_s"))
     return curve_response(answers.simulation_answer(body), media)
 
 
-def _check_samples(
+def check_samples(
     settings: Settings, duration_s: float, time_step_s: float, loc: tuple[str, ...]
 ) -> None:
     """Refuse (422) a simulation over this server's sample cap (the schemas check the
@@ -297,7 +297,7 @@ def report(
     and the others are answered. ``ride_limit`` (a search over speeds) takes the longest: the
     dashboard asks for it in a second request once the sliders rest."""
     if "simulation" in body.sections:
-        _check_samples(
+        check_samples(
             settings,
             body.simulation.duration_s,
             body.simulation.time_step_s,

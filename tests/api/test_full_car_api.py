@@ -183,3 +183,25 @@ def test_simulate_is_the_cores_with_csv_and_caps(client: TestClient) -> None:
         "/api/v1/full-car/simulate", json={**body, "duration_s": 100.0, "time_step_s": 0.001}
     )
     assert over.status_code == 422 and over.json()["message"].startswith("body.duration_s:")
+
+
+def test_typical_presets_carry_a_full_car_whose_roll_mode_is_their_roll_frequency(
+    client: TestClient,
+) -> None:
+    """Each typical preset's full car has the half car's axles per wheel, bars ≥ 0 and a roll
+    mode (from /full-car/modes) at the preset's roll_frequency_hz (rounded to 0.01 Hz); the
+    lecture's examples, without roll data, have none."""
+    presets = client.get("/api/v1/presets").json()["presets"]
+    for item in presets:
+        full = item["full_car"]
+        if item["key"].startswith("lecture"):
+            assert full is None
+            continue
+        assert (
+            full["front"]["spring_rate_n_per_m"]
+            == item["half_car"]["front"]["spring_rate_n_per_m"] / 2
+        )
+        assert full["rear"]["anti_roll_bar_rate_n_m_per_rad"] >= 0.0
+        modes = client.post("/api/v1/full-car/modes", json=full).json()
+        assert modes["roll_frequency_hz"] == pytest.approx(item["roll_frequency_hz"], abs=0.005)
+        assert "Gillespie" in item["sources"]["full_car.front.anti_roll_bar_rate_n_m_per_rad"]

@@ -36,13 +36,17 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from olley_shared.schemas.full_car import FullCarAxle, FullCarVehicle
 from olley_shared.schemas.half_car import LECTURE_HALF_CAR, Axle, HalfCarVehicle
 from olley_shared.schemas.pitch_bounce import LECTURE_PITCH_BOUNCE, PitchBounceVehicle
 from olley_shared.schemas.presets import Preset
 from olley_shared.schemas.quarter_car import LECTURE_QUARTER_CAR, QuarterCarVehicle
 
 from olley.api import convert
+from olley.api.full_car import vehicle as full_car_vehicle
 from olley.physics import sdof
+from olley.physics.constants import GRAVITY_M_S2
+from olley.physics.full_car import full_car_modes
 from olley.physics.half_car import pitch_bounce_equivalent, quarter_car_of_axle
 
 _LECTURE = "MECA0525 'Comfort and road holding'"
@@ -71,8 +75,14 @@ class _Design:
     front_unsprung_per_wheel_kg: float
     rear_unsprung_per_wheel_kg: float
     damping_ratio: float
-    roll_frequency_hz: float
+    roll_gradient_deg_per_g: float
+    roll_arm_m: float
     basis: str
+    front_track_m: float
+    rear_track_m: float
+    body_width_m: float
+    body_height_m: float
+    front_roll_share: float = 0.6
 
 
 def _axle(
@@ -137,6 +147,77 @@ _DERIVED_SOURCES = {
     "quarter_car.damping_n_s_per_m": "Front corner: half_car.front.damping_n_s_per_m / 2.",
     "quarter_car.tire_damping_n_s_per_m": "Front corner: half_car.front.tire_damping_n_s_per_m/2.",
 }
+
+
+def _full_car_of(car: HalfCarVehicle, design: _Design) -> tuple[FullCarVehicle, dict[str, str]]:
+    """The full car of a typical preset: the half car's axles per wheel, the tracks, the roll
+    inertia of a uniform box the size of the body, and anti-roll bars that give the preset's roll
+    frequency with the chosen front share of the roll stiffness."""
+    roll_radius = round(math.sqrt((design.body_width_m**2 + design.body_height_m**2) / 12.0), 3)
+    weight_arm = design.sprung_mass_kg * GRAVITY_M_S2 * design.roll_arm_m
+    # roll gradient φ/a_y = W h1/(K_φ − W h1) [rad/g] (Gillespie ch. 8) for the target gradient
+    target = weight_arm * (1.0 + 1.0 / math.radians(design.roll_gradient_deg_per_g))
+    springs = {
+        "front": car.front.spring_rate_n_per_m / 2.0 * design.front_track_m**2 / 2.0,
+        "rear": car.rear.spring_rate_n_per_m / 2.0 * design.rear_track_m**2 / 2.0,
+    }
+    shares = {"front": design.front_roll_share, "rear": 1.0 - design.front_roll_share}
+    bars = {side: _round(max(0.0, shares[side] * target - springs[side]), 10.0) for side in shares}
+
+    def axle(side: str, half: Axle) -> FullCarAxle:
+        return FullCarAxle(
+            unsprung_mass_kg=half.unsprung_mass_kg / 2.0,
+            spring_rate_n_per_m=half.spring_rate_n_per_m / 2.0,
+            damping_n_s_per_m=half.damping_n_s_per_m / 2.0,
+            tire_rate_n_per_m=half.tire_rate_n_per_m / 2.0,
+            tire_damping_n_s_per_m=half.tire_damping_n_s_per_m / 2.0,
+            anti_roll_bar_rate_n_m_per_rad=bars[side],
+        )
+
+    full = FullCarVehicle(
+        sprung_mass_kg=car.sprung_mass_kg,
+        pitch_radius_of_gyration_m=car.pitch_radius_of_gyration_m,
+        roll_radius_of_gyration_m=roll_radius,
+        front_axle_to_cg_m=car.front_axle_to_cg_m,
+        rear_axle_to_cg_m=car.rear_axle_to_cg_m,
+        front_track_m=design.front_track_m,
+        rear_track_m=design.rear_track_m,
+        front=axle("front", car.front),
+        rear=axle("rear", car.rear),
+    )
+    basis = f"Assumption, typical of {design.basis}"
+    sources = {
+        "full_car.front_track_m": f"{basis}: front track {design.front_track_m:g} m.",
+        "full_car.rear_track_m": f"{basis}: rear track {design.rear_track_m:g} m.",
+        "full_car.roll_radius_of_gyration_m": "The body as a uniform box of width "
+        f"{design.body_width_m:g} m and height {design.body_height_m:g} m ({basis}): "
+        "r_x = √((w² + h²)/12), the moment of inertia of a cuboid about its long axis.",
+        "full_car.front.anti_roll_bar_rate_n_m_per_rad": "Chosen for a roll gradient of "
+        f"{design.roll_gradient_deg_per_g:g}°/g with the CG {design.roll_arm_m:g} m above the "
+        f"roll axis ({basis}) and {design.front_roll_share:.0%} of the roll stiffness at the "
+        "front (assumption: a front-heavy split makes a car understeer): the roll gradient "
+        "φ/a_y = W h1/(K_φ − W h1) (Gillespie ch. 8) gives K_φ = W h1 (1 + 1/gradient), and "
+        "K_arb = share · K_φ − k t²/2 (no less than 0).",
+        "full_car.rear.anti_roll_bar_rate_n_m_per_rad": "As the front bar, with the rear's "
+        f"{1 - design.front_roll_share:.0%} share of K_φ.",
+    }
+    for key in (
+        "sprung_mass_kg",
+        "pitch_radius_of_gyration_m",
+        "front_axle_to_cg_m",
+        "rear_axle_to_cg_m",
+    ):
+        sources[f"full_car.{key}"] = f"= half_car.{key}."
+    for side in ("front", "rear"):
+        for key in (
+            "unsprung_mass_kg",
+            "spring_rate_n_per_m",
+            "damping_n_s_per_m",
+            "tire_rate_n_per_m",
+            "tire_damping_n_s_per_m",
+        ):
+            sources[f"full_car.{side}.{key}"] = f"Per wheel: half_car.{side}.{key} / 2."
+    return full, sources
 
 
 def _typical(design: _Design) -> Preset:
@@ -204,8 +285,11 @@ def _typical(design: _Design) -> Preset:
             "(lecture: small compared with the shock absorber's).",
         }
     sources |= _DERIVED_SOURCES
+    full, full_sources = _full_car_of(car, design)
+    sources |= full_sources
+    roll_hz = round(full_car_modes(full_car_vehicle(full)).roll_frequency_hz, 2)
     sources["roll_frequency_hz"] = (
-        f"{basis}: roll frequency {design.roll_frequency_hz:g} Hz (assumption, not measured)."
+        f"The roll mode of full_car (its springs, tracks, bars and roll inertia): {roll_hz:g} Hz."
     )
     return Preset(
         key=design.key,
@@ -214,7 +298,8 @@ def _typical(design: _Design) -> Preset:
         quarter_car=_front_corner(car),
         half_car=car,
         pitch_bounce=_pitch_bounce_of(car),
-        roll_frequency_hz=design.roll_frequency_hz,
+        full_car=full,
+        roll_frequency_hz=roll_hz,
         sources=sources,
     )
 
@@ -339,8 +424,13 @@ _TYPICAL = (
         front_unsprung_per_wheel_kg=38.0,
         rear_unsprung_per_wheel_kg=32.0,
         damping_ratio=0.30,
-        roll_frequency_hz=1.4,
+        roll_gradient_deg_per_g=6.0,
+        roll_arm_m=0.4,
         basis="a small hatchback",
+        front_track_m=1.46,
+        rear_track_m=1.44,
+        body_width_m=1.7,
+        body_height_m=1.25,
     ),
     _Design(
         key="sedan",
@@ -357,8 +447,13 @@ _TYPICAL = (
         front_unsprung_per_wheel_kg=45.0,
         rear_unsprung_per_wheel_kg=42.0,
         damping_ratio=0.30,
-        roll_frequency_hz=1.2,
+        roll_gradient_deg_per_g=5.0,
+        roll_arm_m=0.45,
         basis="a mid-size sedan",
+        front_track_m=1.56,
+        rear_track_m=1.56,
+        body_width_m=1.82,
+        body_height_m=1.3,
     ),
     _Design(
         key="sports-car",
@@ -375,8 +470,13 @@ _TYPICAL = (
         front_unsprung_per_wheel_kg=48.0,
         rear_unsprung_per_wheel_kg=52.0,
         damping_ratio=0.38,
-        roll_frequency_hz=1.6,
+        roll_gradient_deg_per_g=3.0,
+        roll_arm_m=0.35,
         basis="a sports car",
+        front_track_m=1.6,
+        rear_track_m=1.58,
+        body_width_m=1.9,
+        body_height_m=1.1,
     ),
     _Design(
         key="suv",
@@ -393,8 +493,13 @@ _TYPICAL = (
         front_unsprung_per_wheel_kg=55.0,
         rear_unsprung_per_wheel_kg=55.0,
         damping_ratio=0.30,
-        roll_frequency_hz=1.2,
+        roll_gradient_deg_per_g=6.0,
+        roll_arm_m=0.6,
         basis="a mid-size SUV",
+        front_track_m=1.62,
+        rear_track_m=1.62,
+        body_width_m=1.88,
+        body_height_m=1.55,
     ),
     _Design(
         key="light-truck",
@@ -411,8 +516,13 @@ _TYPICAL = (
         front_unsprung_per_wheel_kg=60.0,
         rear_unsprung_per_wheel_kg=85.0,
         damping_ratio=0.25,
-        roll_frequency_hz=1.3,
+        roll_gradient_deg_per_g=6.5,
+        roll_arm_m=0.6,
         basis="an unladen pickup truck",
+        front_track_m=1.7,
+        rear_track_m=1.7,
+        body_width_m=1.95,
+        body_height_m=1.5,
     ),
 )
 

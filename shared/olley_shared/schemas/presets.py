@@ -5,6 +5,7 @@ from __future__ import annotations
 from pydantic import Field
 
 from olley_shared.schemas.common import ApiModel, quantity
+from olley_shared.schemas.full_car import FullCarVehicle
 from olley_shared.schemas.half_car import HalfCarVehicle
 from olley_shared.schemas.pitch_bounce import PitchBounceVehicle
 from olley_shared.schemas.quarter_car import QuarterCarVehicle
@@ -23,6 +24,11 @@ class Preset(ApiModel):
     pitch_bounce: PitchBounceVehicle = Field(
         description="Pitch-bounce model: the body on the axles' ride rates (spring and tire in "
         "series)."
+    )
+    full_car: FullCarVehicle | None = Field(
+        default=None,
+        description="Full car with roll (per-wheel values, tracks, roll inertia, anti-roll bars); "
+        "null for the lecture's examples, which give no roll data.",
     )
     roll_frequency_hz: float | None = quantity(
         "Roll natural frequency where known (for Olley's rule 4), else null",

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Annotated
+from typing import Annotated, Any
 
 from fastapi import APIRouter, Body, Response
 from olley_shared.schemas.full_car import (
@@ -17,6 +17,7 @@ from olley_shared.schemas.full_car import (
     FullCarSimulationResponse,
     FullCarVehicle,
 )
+from pydantic import BaseModel
 
 from olley.api import full_car as answers
 from olley.api.deps import MediaTypeDep, SettingsDep
@@ -34,6 +35,13 @@ from olley.api.routes.half_car import check_samples
 router = APIRouter(prefix="/full-car", tags=["full car"])
 
 _EXAMPLES = {"sedan": {"summary": "A compact sedan, per wheel", "value": LECTURE_FULL_CAR}}
+
+
+def _examples(model: type[BaseModel], name: str) -> dict[str, Any]:
+    """The request model's own example, for /docs."""
+    extra = model.model_config.get("json_schema_extra")
+    value = extra["examples"][0] if isinstance(extra, dict) else {}  # type: ignore[index]
+    return {name: {"summary": (model.__doc__ or name).split("\n")[0], "value": value}}
 
 
 @router.post(
@@ -69,7 +77,12 @@ def equivalents(body: Annotated[FullCarVehicle, Body(openapi_examples=_EXAMPLES)
     responses=CURVE_RESPONSES,
     summary="Responses to in-phase (bounce) or anti-phase (roll) roads at speed V (JSON or CSV)",
 )
-def frequency_response(body: FullCarFrequencyRequest, media: MediaTypeDep) -> Response:
+def frequency_response(
+    body: Annotated[
+        FullCarFrequencyRequest, Body(openapi_examples=_examples(FullCarFrequencyRequest, "roll"))
+    ],
+    media: MediaTypeDep,
+) -> Response:
     """(K − ω²M + jωC) Q = (K0 + jωC0) Z0 with Z0 = (1, ±1, e, ±e) per metre of left front road,
     e = e^{−jωL/V}: bounce, pitch, roll, the acceleration at the seat (x, y), and each corner's
     suspension travel and dynamic tire load."""
@@ -82,7 +95,11 @@ def frequency_response(body: FullCarFrequencyRequest, media: MediaTypeDep) -> Re
     responses=ERROR_RESPONSES,
     summary="Two parallel random tracks: comfort at the seat, roll, road holding per corner",
 )
-def random_response(body: FullCarRandomRequest) -> Response:
+def random_response(
+    body: Annotated[
+        FullCarRandomRequest, Body(openapi_examples=_examples(FullCarRandomRequest, "isotropic"))
+    ],
+) -> Response:
     """The tracks split into their half sum and half difference, S_s = S (1 + γ)/2 and
     S_a = S (1 − γ)/2 with γ the tracks' coherency ("identical" 1: exactly the half car,
     "independent" 0, or "isotropic", Dodds & Robson 1973); S_y = |H_s|² S_s + |H_a|² S_a with
@@ -98,7 +115,12 @@ def random_response(body: FullCarRandomRequest) -> Response:
     summary="Time response over a road under one or both tracks (JSON or CSV)",
 )
 def simulate(
-    body: FullCarSimulationRequest, media: MediaTypeDep, settings: SettingsDep
+    body: Annotated[
+        FullCarSimulationRequest,
+        Body(openapi_examples=_examples(FullCarSimulationRequest, "left-bump")),
+    ],
+    media: MediaTypeDep,
+    settings: SettingsDep,
 ) -> Response:
     """The road (bump, pothole, step, sine, samples or random, as for the half car) under both
     tracks or under the left or the right wheels only: exact at every sample for an analytic road

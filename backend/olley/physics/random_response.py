@@ -1177,7 +1177,18 @@ def half_car_random_figures(
         rear = dataclasses.replace(  # on the very same poles, to share the pair matrix
             weighted(g[:, 1], 0, filters), poles=front.poles, cache=front.cache
         )
-        return _mean_squares(front, rear, tau, _segments(road, v, band), bands_rad_s)
+        segments = _segments(road, v, band)
+        totals, _ = _mean_squares(front, rear, tau, segments, None)
+        if bands_rad_s is None:
+            return totals, None
+        # the bands of the seat acceleration alone, on the car's own poles (the weightings'
+        # would double the exponential integrals at every band edge for nothing)
+        seat_f, seat_r = g[0:1, 0], g[0:1, 1]
+        _, in_bands = _mean_squares(seat_f, seat_r, tau, segments, bands_rad_s)
+        assert in_bands is not None
+        full = np.zeros((*totals.shape, in_bands.shape[-1]))
+        full[:, 0] = in_bands[:, 0]
+        return totals, full
 
     mean_square, bands = _in_chunks(chunk, arrays, speed)
     weighted_ms = mean_square[:, 6]

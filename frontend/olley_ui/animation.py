@@ -17,9 +17,11 @@ from typing import Any, Final
 import numpy as np
 import viser
 from olley_shared.schemas.half_car import HalfCarSimulationResponse
+from pydantic import BaseModel
 
 from olley_ui import geometry as geo
 from olley_ui import state as st
+from olley_ui.geometry import FloatArray
 from olley_ui.scene import CarScene, RenderMode
 
 FRAME_RATE_HZ: Final[dict[RenderMode, float]] = {"full": 30.0, "light": 10.0}
@@ -44,6 +46,8 @@ class Track:
 
     track: geo.SimulationTrack
     drawing: geo.CarDrawing
+    full: geo.FullCarTrack | None = None
+    """With the full car: its roll, left wheels and tracks (``track`` holds its right wheels)."""
 
 
 def simulation_track(sim: HalfCarSimulationResponse) -> geo.SimulationTrack:
@@ -60,6 +64,43 @@ def simulation_track(sim: HalfCarSimulationResponse) -> geo.SimulationTrack:
         front_lift_off=np.asarray(sim.front_lift_off, dtype=bool),
         rear_lift_off=np.asarray(sim.rear_lift_off, dtype=bool),
     )
+
+
+def _field(sim: BaseModel, name: str) -> Any:
+    """A field of a ``FullCarSimulationResponse`` (a model built at run time: read by name)."""
+    return getattr(sim, name)
+
+
+def _signal(sim: BaseModel, name: str) -> FloatArray:
+    return np.asarray(_field(sim, name), dtype=float)
+
+
+def full_car_tracks(
+    sim: BaseModel, setup: st.Setup
+) -> tuple[geo.SimulationTrack, geo.FullCarTrack]:
+    """The arrays of the API's full-car simulation (a ``FullCarSimulationResponse``) that the
+    animation plays: its right (near) wheels as the half car's track, the rest beside."""
+    track = geo.SimulationTrack(
+        time_s=_signal(sim, "time_s"),
+        front_distance_m=_signal(sim, "front_distance_m"),
+        bounce_m=_signal(sim, "bounce_m"),
+        pitch_rad=_signal(sim, "pitch_rad"),
+        front_wheel_m=_signal(sim, "front_right_wheel_m"),
+        rear_wheel_m=_signal(sim, "rear_right_wheel_m"),
+        road_front_m=_signal(sim, "road_front_m"),
+        road_rear_m=_signal(sim, "road_rear_m"),
+        front_lift_off=np.asarray(_field(sim, "front_right_lift_off"), dtype=bool),
+        rear_lift_off=np.asarray(_field(sim, "rear_right_lift_off"), dtype=bool),
+    )
+    full = geo.FullCarTrack(
+        roll_rad=_signal(sim, "roll_rad"),
+        front_left_wheel_m=_signal(sim, "front_left_wheel_m"),
+        rear_left_wheel_m=_signal(sim, "rear_left_wheel_m"),
+        front_track_m=setup.full.front_track_m,
+        rear_track_m=setup.full.rear_track_m,
+        tracks=str(_field(sim, "tracks")),
+    )
+    return track, full
 
 
 class Animation:
@@ -113,6 +154,7 @@ class Animation:
         """Play ``sim`` of ``setup`` from now on. Call under the tab's lock, in the batch of the
         change's answers: the new pose goes out with them, so the browser draws one round of
         3D frames per change (viser keeps drawing for 250 ms after each scene change)."""
+        self._scene.show_full_car(False)
         track = simulation_track(sim)
         v = setup.vehicle
         # Static tire deflection = static load / tire rate (axle totals), so a tire just
@@ -131,10 +173,36 @@ class Animation:
             drawing.rear_axle_x_m,
         ):
             self._scene.rebuild_car(drawing)
-        new = Track(track=track, drawing=drawing)
+        self._start(Track(track=track, drawing=drawing))
+
+    def play_full(self, setup: st.Setup, sim: BaseModel) -> None:
+        """Play the full car's simulation (a ``FullCarSimulationResponse``) of ``setup``, its
+        four wheels drawn and its body rolling (call as :meth:`play`)."""
+        track, full = full_car_tracks(sim, setup)
+        v = setup.vehicle
+        static = _field(sim, "static_tire_load_n")
+        # Per wheel: a wheel's static load over its tire's rate (half the axle's).
+        drawing = geo.car_drawing(
+            v.front_axle_to_cg_m,
+            v.rear_axle_to_cg_m,
+            front_static_tire_deflection_m=max(0.0, float(static.front_right))
+            / (0.5 * v.front.tire_rate_n_per_m),
+            rear_static_tire_deflection_m=max(0.0, float(static.rear_right))
+            / (0.5 * v.rear.tire_rate_n_per_m),
+        )
+        old = self._track
+        if old is None or (old.drawing.front_axle_x_m, old.drawing.rear_axle_x_m) != (
+            drawing.front_axle_x_m,
+            drawing.rear_axle_x_m,
+        ):
+            self._scene.rebuild_car(drawing)
+        self._scene.show_full_car(True)
+        self._start(Track(track=track, drawing=drawing, full=full))
+
+    def _start(self, new: Track) -> None:
         self._draw_road(new)
         self._track = new
-        if self._time_s > track.duration_s:
+        if self._time_s > new.track.duration_s:
             self._time_s = 0.0
         self._pose(new, self._time_s, self._scene.lift_off)
 
@@ -151,16 +219,30 @@ class Animation:
         """Draw the road the wheels see, unless it is the one drawn already (a spring change
         keeps the road: its mesh is the largest scene message)."""
         d, z = geo.road_profile(track.track, track.drawing.wheelbase_m)
-        key = (d.tobytes(), z.tobytes(), self.motion_scale)
+        tracks = "both" if track.full is None else track.full.tracks
+        key = (d.tobytes(), z.tobytes(), self.motion_scale, tracks)
         if key != self._road:
-            self._scene.set_road(d, z, self.motion_scale)
+            self._scene.set_road(d, z, self.motion_scale, tracks)
             self._road = key
 
     def _pose(self, track: Track, t_s: float, lift_off: tuple[bool, bool]) -> None:
         """Pose the car at time ``t_s`` of ``track``, the tires red as ``lift_off`` says."""
         sample = geo.sample_track(track.track, t_s)
         sample = dataclasses.replace(sample, front_lift_off=lift_off[0], rear_lift_off=lift_off[1])
-        self._scene.apply(geo.car_transforms(track.drawing, sample, self.motion_scale))
+        full = track.full
+        if full is None:
+            self._scene.apply(geo.car_transforms(track.drawing, sample, self.motion_scale))
+            return
+        self._scene.apply_full(
+            geo.full_car_transforms(
+                track.drawing,
+                sample,
+                geo.sample_full_track(track.track, full, t_s),
+                full.front_track_m,
+                full.rear_track_m,
+                self.motion_scale,
+            )
+        )
 
     def _run(self) -> None:
         last = time.perf_counter()

@@ -21,6 +21,12 @@ from typing import Any, Final, TypeVar
 
 import httpx
 from olley_shared.schemas.common import HealthResponse
+from olley_shared.schemas.full_car import (
+    FullCarModesResponse,
+    FullCarSimulationRequest,
+    FullCarSimulationResponse,
+    FullCarVehicle,
+)
 from olley_shared.schemas.presets import PresetsResponse
 from olley_shared.schemas.report import HalfCarReport, HalfCarReportRequest
 from olley_shared.schemas.road import Iso8608ClassOut
@@ -229,6 +235,15 @@ class OlleyApi:
     def report(self, body: HalfCarReportRequest) -> HalfCarReport:
         """POST /half-car/report: the sections of one design that ``body`` asks for."""
         return self.post("/half-car/report", body, HalfCarReport)
+
+    def full_car_modes(self, body: FullCarVehicle) -> FullCarModesResponse:
+        """POST /full-car/modes: the seven modes, the roll frequency and split, Olley's rules."""
+        return self.post("/full-car/modes", body, FullCarModesResponse)
+
+    def full_car_simulate(self, body: FullCarSimulationRequest) -> BaseModel:
+        """POST /full-car/simulate: the full car over the road under one or both tracks (a
+        ``FullCarSimulationResponse``; its signals are read by name)."""
+        return self.post("/full-car/simulate", body, FullCarSimulationResponse)
 
     def half_car_sweep(self, body: HalfCarSweepRequest) -> HalfCarSweepResponse:
         """POST /half-car/sweep, answered in the request (``body.run`` is "foreground")."""

@@ -21,6 +21,7 @@ drawing constant of this module.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 
@@ -743,3 +744,113 @@ def excitation_index(frequency_hz: FloatArray, excitation_hz: float | None) -> i
     if excitation_hz < f[0] or excitation_hz > f[-1]:
         return None
     return int(np.argmin(np.abs(np.log(f) - math.log(excitation_hz))))
+
+
+# --- The full car (roll) ------------------------------------------------------------------------
+
+
+def roll_quaternion_wxyz(roll_rad: float) -> Wxyz:
+    """Unit quaternion (w, x, y, z) of the rotation by φ about +x (forward).
+
+    With y to the left and z up, it takes (0, y, 0) to (0, y cos φ, y sin φ): the left side
+    goes up for φ > 0, as the full car's roll (a body point at y moves + y φ).
+    """
+    half = 0.5 * roll_rad
+    return (math.cos(half), math.sin(half), 0.0, 0.0)
+
+
+@dataclass(frozen=True)
+class FullCarTrack:
+    """What the full car adds to the :class:`SimulationTrack` of its right (near) wheels: the
+    roll, the left (far) wheels and the tracks. Arrays have the simulation's length."""
+
+    roll_rad: FloatArray
+    front_left_wheel_m: FloatArray
+    rear_left_wheel_m: FloatArray
+    front_track_m: float
+    rear_track_m: float
+    tracks: str = "both"
+    """Which wheels the road is under: "both", "left" or "right"."""
+
+
+@dataclass(frozen=True)
+class FullCarSample:
+    """The full car's extra state at one instant (see :class:`FullCarTrack`)."""
+
+    roll_rad: float
+    front_left_wheel_m: float
+    rear_left_wheel_m: float
+
+
+def sample_full_track(track: SimulationTrack, full: FullCarTrack, t_s: float) -> FullCarSample:
+    """The roll and the left wheels at time t, linearly interpolated (t clamped to the span)."""
+    t = min(max(t_s, float(track.time_s[0])), float(track.time_s[-1]))
+    return FullCarSample(
+        roll_rad=float(np.interp(t, track.time_s, full.roll_rad)),
+        front_left_wheel_m=float(np.interp(t, track.time_s, full.front_left_wheel_m)),
+        rear_left_wheel_m=float(np.interp(t, track.time_s, full.rear_left_wheel_m)),
+    )
+
+
+@dataclass(frozen=True)
+class FullCarTransforms:
+    """The poses of the full car: the half car's nodes (the body rolled too, the right wheels
+    at −t/2) and the left wheels at +t/2."""
+
+    car: CarTransforms
+    front_left_wheel: Pose
+    rear_left_wheel: Pose
+
+
+def full_car_transforms(
+    drawing: CarDrawing,
+    sample: CarSample,
+    full_sample: FullCarSample,
+    front_track_m: float,
+    rear_track_m: float,
+    motion_scale: float = 1.0,
+) -> FullCarTransforms:
+    """Map one state of the full car's simulation onto the scene's poses.
+
+    ``sample`` holds the right (near) wheels as its front and rear wheels. The body sits as in
+    :func:`car_transforms` and rolls by s·φ about its x axis after its pitch; each wheel centre is
+    at ±t/2 (left +, right −) of its axle; the near struts run up to the rolled body.
+    """
+    s = motion_scale
+    # The near struts' tops sit at y = STRUT_PLANE_Y_M: roll moves them by y·φ.
+    strut_sample = dataclasses.replace(
+        sample, bounce_m=sample.bounce_m + STRUT_PLANE_Y_M * full_sample.roll_rad
+    )
+    t = car_transforms(drawing, strut_sample, s)
+    body = Pose(
+        (0.0, 0.0, drawing.cg_height_m + s * sample.bounce_m),
+        quaternion_multiply(
+            pitch_quaternion_wxyz(s * sample.pitch_rad),
+            roll_quaternion_wxyz(s * full_sample.roll_rad),
+        ),
+    )
+    fw, rw = t.front_wheel, t.rear_wheel
+    front_right = Pose((fw.position[0], -0.5 * front_track_m, fw.position[2]), fw.wxyz)
+    rear_right = Pose((rw.position[0], -0.5 * rear_track_m, rw.position[2]), rw.wxyz)
+    front_left = Pose(
+        (
+            fw.position[0],
+            0.5 * front_track_m,
+            wheel_centre_z_m(
+                drawing, s * full_sample.front_left_wheel_m, drawing.front_static_tire_deflection_m
+            ),
+        ),
+        fw.wxyz,
+    )
+    rear_left = Pose(
+        (
+            rw.position[0],
+            0.5 * rear_track_m,
+            wheel_centre_z_m(
+                drawing, s * full_sample.rear_left_wheel_m, drawing.rear_static_tire_deflection_m
+            ),
+        ),
+        rw.wxyz,
+    )
+    car = dataclasses.replace(t, body=body, front_wheel=front_right, rear_wheel=rear_right)
+    return FullCarTransforms(car=car, front_left_wheel=front_left, rear_left_wheel=rear_left)

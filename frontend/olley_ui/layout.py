@@ -63,6 +63,8 @@ TIRE_SOURCE_LABELS: Final[dict[str, str]] = {
     "force": "Force given directly",
 }
 CHOICE_LABELS: Final[dict[str, dict[str, str]]] = {
+    "model": {str(k): v for k, v in st.MODEL_LABELS.items()},
+    "full.tracks": {str(k): v for k, v in st.TRACK_LABELS.items()},
     "road_kind": {str(k): v for k, v in st.ROAD_LABELS.items()},
     "psd_kind": PSD_LABELS,
     "iso8608.road_class": CLASS_LABELS,
@@ -122,6 +124,10 @@ class Gui:
     time_html: Any
     explore: explore.ExploreGui
     """The Explore tab's widgets (the design sweep)."""
+    full_folder: Any = None
+    """The full car's sliders (shown with the full car only)."""
+    full_note_html: Any = None
+    """Says, with the full car, where the roll frequency comes from."""
 
 
 def _chart_specs() -> dict[str, tuple[str, PlotSpec, int]]:
@@ -295,6 +301,12 @@ def make_gui(
             hint="Fills every slider with a named vehicle from GET /api/v1/presets.",
         )
         preset_html = gui.add_html("")
+        choice(
+            "model",
+            "Model",
+            "Half car: the side view (bounce and pitch). Full car: 7 dof with roll, its wheels "
+            "each half an axle of the half car, plus the tracks, roll inertia and anti-roll bars.",
+        )
         with gui.add_folder("Body"):
             for name in (
                 "sprung_mass_kg",
@@ -304,6 +316,15 @@ def make_gui(
             ):
                 slider(f"vehicle.{name}")
             slider("roll_frequency_hz")
+            full_note_html = gui.add_html(
+                _note(
+                    "Full car: the roll frequency of Olley's rule 4 is the computed one (readouts)."
+                )
+            )
+        full_folder = gui.add_folder("Full car (roll)")
+        with full_folder:
+            for path in st.FULL_CAR_SLIDERS:
+                slider(path)
         for axle in ("front", "rear"):
             with gui.add_folder(f"{axle.capitalize()} axle (both wheels)"):
                 for name in (
@@ -315,6 +336,12 @@ def make_gui(
                     slider(f"vehicle.{axle}.{name}")
     with tabs.add_tab("Road", viser.Icon.ROAD):
         choice("road_kind", "Road")
+        choice(
+            "full.tracks",
+            "Road under",
+            "Full car: the road under both tracks, or the left or right wheels only (the "
+            "other track flat): a one-sided bump rolls the body.",
+        )
         slider("speed_m_s")
         speed_html = gui.add_html("")
         for paths in st.ROAD_SLIDERS.values():
@@ -460,6 +487,8 @@ def make_gui(
         study_html=extras["study"],
         time_html=extras["time"],
         explore=extras["explore"],
+        full_folder=full_folder,
+        full_note_html=full_note_html,
     )
     show_road_widgets(handles, setup)
     return handles
@@ -480,6 +509,12 @@ def show_road_widgets(gui: Gui, setup: st.Setup) -> None:
     gui.sliders["tire.radial_runout_m"].visible = runout
     gui.sliders["tire.tire_rate_n_per_m"].visible = runout
     gui.sliders["tire_first_harmonic_force_n"].visible = not runout
+    full = setup.model == "full"
+    gui.sliders["roll_frequency_hz"].visible = not full
+    gui.choices["full.tracks"].visible = full and setup.road_kind != "random"
+    if gui.full_folder is not None:
+        gui.full_folder.visible = full
+        gui.full_note_html.visible = full
 
 
 def show_setup(gui: Gui, setup: st.Setup) -> None:

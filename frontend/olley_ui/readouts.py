@@ -11,6 +11,7 @@ import html
 from dataclasses import dataclass
 from typing import Literal
 
+from olley_shared.schemas.full_car import FullCarModesResponse
 from olley_shared.schemas.half_car import (
     HalfCarModesResponse,
     HalfCarSimulationResponse,
@@ -79,6 +80,24 @@ class Readouts:
     pitch_bounce: PitchBounceModesResponse
     wheelbase_m: float
     half_car: HalfCarModesResponse | None = None
+    full_car: FullCarModesResponse | None = None
+    """With the full car: its roll readouts, and Olley's rules of ``/full-car/modes`` (rule 4
+    judged on the computed roll frequency)."""
+
+
+def full_car_html(modes: FullCarModesResponse) -> str:
+    """The full car's roll: its roll frequency and the front's share of the roll stiffness."""
+    share = 100.0 * modes.front_roll_stiffness_share
+    return (
+        '<div style="font-weight:700;margin:6px 0 2px">Full car roll'
+        ' <span style="font-weight:400;color:#6b7280">(7 dof, anti-roll bars)</span></div>'
+        f'<div style="padding:1px 0">Roll frequency <b id="olley-roll-hz">'
+        f"{fmt_hz(modes.roll_frequency_hz)}</b> Hz"
+        f'<span style="color:#4b5563"> · front share of roll stiffness '
+        f'<b id="olley-roll-share">{share:.1f}</b> %'
+        f" ({modes.front_roll_stiffness_n_m_per_rad / 1000:.1f} / "
+        f"{modes.rear_roll_stiffness_n_m_per_rad / 1000:.1f} kN·m/rad)</span></div>"
+    )
 
 
 def readouts_html(r: Readouts) -> str:
@@ -122,7 +141,7 @@ def readouts_html(r: Readouts) -> str:
     if "bounce" in by_character and "pitch" in by_character and by_character["pitch"] > 0:
         ratio_text = f"; f_bounce/f_pitch = {by_character['bounce'] / by_character['pitch']:.2f}"
     rules = []
-    for rule in pb.olley:
+    for rule in r.full_car.olley_rules if r.full_car is not None else pb.olley:
         rules.append(
             f'<div id="olley-rule{rule.rule}" data-passed="{_json_bool(rule.passed)}" '
             'style="display:flex;gap:6px;align-items:flex-start;padding:2px 0">'
@@ -140,6 +159,7 @@ def readouts_html(r: Readouts) -> str:
         ' <span style="font-weight:400;color:#6b7280">(ride rates: springs and tires in series'
         f"{ratio_text})</span></div>"
         f"{''.join(mode_rows)}{half_car_html(r.half_car)}"
+        f"{full_car_html(r.full_car) if r.full_car is not None else ''}"
         '<div style="font-weight:700;margin:6px 0 2px">Olley\'s rules</div>'
         f"{''.join(rules)}</div>"
     )

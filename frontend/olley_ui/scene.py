@@ -40,6 +40,8 @@ ROAD_MARGIN_M = 25.0
 """Flat road drawn beyond the simulated span, so the road never ends on screen [m]."""
 ROAD_SKIRT_DEPTH_M = 0.35
 """Depth of the road's near side face below the datum [m] (shows the profile as a cut)."""
+FAR_WHEELS = ("front_left_wheel", "rear_left_wheel")
+"""The full car's left (far) wheels; the near wheels are the half car's (its right ones)."""
 CENTRE_MARKER_MAX_M = 6.0
 """Oscillation centres farther than this from the CG are not drawn (they are off the car)."""
 
@@ -69,6 +71,8 @@ class CarScene:
         self._drawing = drawing
         self._lift_off = (False, False)
         self._road_mesh_key: tuple[Any, ...] | None = None
+        self._full_car = False
+        """Whether the far (left) wheels of the full car are shown."""
         self._nodes: dict[str, Any] = {}
         self._build_static()
         self.rebuild_car(drawing)
@@ -213,18 +217,22 @@ class CarScene:
                 )
             for axle in ("front", "rear"):
                 self._build_axle(axle)
+            for name in FAR_WHEELS:
+                self._build_wheel(name, visible=self._full_car)
             self.apply(
                 geo.car_transforms(
                     d, geo.CarSample(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, False, False)
                 )
             )
 
-    def _build_axle(self, axle: str) -> None:
+    def _build_wheel(self, name: str, visible: bool = True) -> None:
+        """One wheel (tire, rim, spokes) in the frame ``/car/{name}``."""
         s = self._scene
         d = self._drawing
         n = self._nodes
         r = d.wheel_radius_m
-        n[f"{axle}_wheel"] = s.add_frame(f"/car/{axle}_wheel", show_axes=False)
+        n[name] = s.add_frame(f"/car/{name}", show_axes=False, visible=visible)
+        axle = name.removesuffix("_wheel")
         n[f"{axle}_tire"] = s.add_cylinder(
             f"/car/{axle}_wheel/tire",
             radius=r,
@@ -254,6 +262,12 @@ class CarScene:
                 position=(0.0, -0.5 * geo.TIRE_WIDTH_M - 0.012, 0.0),
                 cast_shadow=False,
             )
+
+    def _build_axle(self, axle: str) -> None:
+        s = self._scene
+        d = self._drawing
+        n = self._nodes
+        self._build_wheel(f"{axle}_wheel")
         n[f"{axle}_strut"] = s.add_frame(f"/car/{axle}_strut", show_axes=False)
         static = geo.car_transforms(
             d, geo.CarSample(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, False, False)
@@ -293,9 +307,16 @@ class CarScene:
         )
 
     def set_road(
-        self, distance_m: geo.FloatArray, elevation_m: geo.FloatArray, motion_scale: float
+        self,
+        distance_m: geo.FloatArray,
+        elevation_m: geo.FloatArray,
+        motion_scale: float,
+        tracks: str = "both",
     ) -> None:
-        """Redraw the road ribbon for a new profile (only when it changed)."""
+        """Redraw the road ribbon for a new profile (only when it changed).
+
+        ``tracks`` (the full car's): the profile under both halves of the road, or under the
+        left (far, y > 0) or the right (near) half only, the other half flat."""
         d, z = geo.resample_profile(distance_m, elevation_m, ROAD_SPACING_M, ROAD_MARGIN_M)
         key = (
             len(d),
@@ -304,11 +325,28 @@ class CarScene:
             float(np.sum(z)),
             float(np.max(np.abs(z))),
             motion_scale,
+            tracks,
         )
         if key == self._road_mesh_key:
             return
         self._road_mesh_key = key
-        vertices, faces = geo.road_ribbon(d, z, motion_scale=motion_scale)
+        flat = np.zeros_like(z)
+        z_left = flat if tracks == "right" else z
+        z_right = flat if tracks == "left" else z
+        if tracks == "both":
+            vertices, faces = geo.road_ribbon(d, z, motion_scale=motion_scale)
+        else:  # two halves, split under the car's centre line (y = 0)
+            y0 = geo.ROAD_CENTRE_Y_M - 0.5 * geo.ROAD_WIDTH_M
+            y1 = geo.ROAD_CENTRE_Y_M + 0.5 * geo.ROAD_WIDTH_M
+            near_v, near_f = geo.road_ribbon(
+                d, z_right, width_m=-y0, centre_y_m=0.5 * y0, motion_scale=motion_scale
+            )
+            far_v, far_f = geo.road_ribbon(
+                d, z_left, width_m=y1, centre_y_m=0.5 * y1, motion_scale=motion_scale
+            )
+            vertices = np.concatenate([near_v, far_v])
+            faces = np.concatenate([near_f, far_f + np.uint32(len(near_v))])
+        z = z_right  # the near side face and the marks follow the near half
         # The near side face: from the profile down to a flat bottom.
         n = len(d)
         y_near = geo.ROAD_CENTRE_Y_M - 0.5 * geo.ROAD_WIDTH_M
@@ -384,6 +422,29 @@ class CarScene:
             self._lift_off = lift
             n["front_tire"].color = TIRE_LIFT_OFF_COLOR if lift[0] else TIRE_COLOR
             n["rear_tire"].color = TIRE_LIFT_OFF_COLOR if lift[1] else TIRE_COLOR
+
+    def show_full_car(self, full: bool) -> None:
+        """Show the full car's left wheels (or hide them for the half car)."""
+        if full != self._full_car:
+            self._full_car = full
+            for name in FAR_WHEELS:
+                self._nodes[name].visible = full
+
+    @property
+    def full_car(self) -> bool:
+        """Whether the full car's four wheels are shown."""
+        return self._full_car
+
+    def apply_full(self, t: geo.FullCarTransforms) -> None:
+        """Assign one frame's poses of the full car (call inside ``client.atomic()``)."""
+        self.apply(t.car)
+        n = self._nodes
+        for name, pose in (
+            ("front_left_wheel", t.front_left_wheel),
+            ("rear_left_wheel", t.rear_left_wheel),
+        ):
+            n[name].position = pose.position
+            n[name].wxyz = pose.wxyz
 
     def set_centres(self, centres: list[tuple[float | None, str, float]]) -> None:
         """Show the oscillation centres: (x from the CG [m] or None, character, frequency [Hz])."""

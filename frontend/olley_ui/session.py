@@ -90,7 +90,7 @@ class Session:
         )
         self.scene.configure_rendering(render_mode)
         self.scene.set_motion_scale_note(self.motion_scale)
-        self._set_camera()
+        self._set_camera(self.setup.model)
         if problems:
             self._notify("Some link parameters were ignored", "; ".join(problems))
         views.draw_speed_line(self.gui, self.setup, None)
@@ -207,8 +207,11 @@ class Session:
         self._changed_at = time.perf_counter()
         self.animation.hold()
         with self._lock:
+            model = self.setup.model
             self.setup = edit(self.setup)
             setup = self.setup
+        if setup.model != model:
+            self._set_camera(setup.model)
         layout.show_road_widgets(self.gui, setup)
         views.draw_speed_line(self.gui, setup, self.answer)
         views.draw_class_line(self.gui, self.iso_classes, setup)
@@ -297,11 +300,17 @@ class Session:
         self.gui.preset_dropdown.options = options
         self.gui.preset_dropdown.value = options[0]
 
-    def _set_camera(self) -> None:
+    def _set_camera(self, model: st.ModelKind = "half") -> None:
+        """The side view of the half car; a three-quarter front view of the full car (its roll
+        and its far wheels show)."""
         cam = self.client.camera
         cam.up_direction = (0.0, 0.0, 1.0)
-        cam.position = (0.3, -7.4, 3.0)
-        cam.look_at = (0.0, 0.0, 2.15)
+        if model == "full":
+            cam.position = (4.6, -4.6, 2.6)
+            cam.look_at = (0.0, 0.0, 2.9)
+        else:
+            cam.position = (0.3, -7.4, 3.0)
+            cam.look_at = (0.0, 0.0, 2.15)
 
     def _notify(self, title: str, body: str) -> None:
         with contextlib.suppress(Exception):
@@ -407,8 +416,12 @@ class Session:
         with self._lock, self.client.atomic():
             views.draw(self.gui, answer)
             sim = answer.report.simulation
-            if "simulation" in answer.changed and sim is not None:
-                self.animation.play(answer.setup, sim)
+            full = answer.full
+            if full is not None:
+                if full.simulation_changed:
+                    self.animation.play_full(answer.setup, full.simulation)
+            elif sim is not None and ("simulation" in answer.changed or answer.full_changed):
+                self.animation.play(answer.setup, sim)  # (again, after the full car)
             pb = answer.report.pitch_bounce
             if "pitch_bounce" in answer.changed and pb is not None:
                 self.scene.set_centres(

@@ -24,6 +24,7 @@ from functools import reduce
 from typing import Any, Final, Literal
 from urllib.parse import parse_qsl, urlencode
 
+from olley_shared.schemas.full_car import FullCarAxle, FullCarSimulationRequest, FullCarVehicle
 from olley_shared.schemas.half_car import (
     Axle,
     BumpRoad,
@@ -52,6 +53,7 @@ from olley_shared.vocabulary import (
     PsdKind,
     QuarterCarParameter,
     RoadKind,
+    Tracks,
 )
 from pydantic import BaseModel
 
@@ -76,7 +78,21 @@ STUDY_LABELS: Final[dict[StudyParameter, str]] = {
     "spring_rate_n_per_m": "Spring stiffness",
     "damping_n_s_per_m": "Damping",
 }
+ModelKind = Literal["half", "full"]
+MODEL_KINDS: Final[tuple[ModelKind, ...]] = ("half", "full")
+MODEL_LABELS: Final[dict[ModelKind, str]] = {"half": "Half car", "full": "Full car"}
+"""The vehicle model of the 3D view and of the roll readouts: the half car (the side view) or
+the 7-dof full car with roll (``/full-car/...``)."""
+ROAD_TRACKS: Final[tuple[Tracks, ...]] = ("both", "left", "right")
+TRACK_LABELS: Final[dict[Tracks, str]] = {
+    "both": "Both tracks",
+    "left": "Left wheels only",
+    "right": "Right wheels only",
+}
+"""Which wheels of the full car the road (bump, pothole, step, sine) is under."""
 CHOICES: Final[dict[str, tuple[str, ...]]] = {
+    "model": MODEL_KINDS,
+    "full.tracks": ROAD_TRACKS,
     "road_kind": DASHBOARD_ROAD_KINDS,
     "psd_kind": PSD_KINDS,
     "iso8608.road_class": ROAD_CLASSES,
@@ -149,6 +165,21 @@ def _default_vehicle() -> HalfCarVehicle:
 
 
 @dataclass(frozen=True)
+class FullCarExtras:
+    """What the full car adds to the half car of the setup (the rest is derived from it)."""
+
+    front_track_m: float = 1.50
+    rear_track_m: float = 1.48
+    roll_radius_of_gyration_m: float = 0.70
+    """I_x = m_s r_x²: with no anti-roll bar the default car's roll frequency is close to its
+    bounce and pitch frequencies (Olley's rule 4 passes); a stiff bar makes it fail."""
+    front_anti_roll_bar_n_m_per_rad: float = 0.0
+    rear_anti_roll_bar_n_m_per_rad: float = 0.0
+    tracks: Tracks = "both"
+    """Which wheels the road is under (a random road is under both)."""
+
+
+@dataclass(frozen=True)
 class Setup:
     """Everything one browser tab has chosen, in SI units (see the module docstring).
 
@@ -206,6 +237,9 @@ class Setup:
     tire_first_harmonic_force_n: float = 100.0
     """The first harmonic when ``tire_force_source`` is ``"force"`` [N]."""
     study_parameter: StudyParameter = "unsprung_mass_kg"
+    model: ModelKind = "half"
+    """The half car or the full car (see :func:`full_car_vehicle`)."""
+    full: FullCarExtras = field(default_factory=FullCarExtras)
 
     @property
     def wheelbase_m(self) -> float:
@@ -412,6 +446,56 @@ SLIDERS: Final[tuple[SliderSpec, ...]] = (
         3.0,
         0.05,
         "Roll natural frequency, only for Olley's rule 4; 0 = unknown (rule 4 not assessed).",
+    ),
+    SliderSpec(
+        "full.roll_radius_of_gyration_m",
+        "Roll gyration r_x",
+        "m",
+        1.0,
+        0.2,
+        1.5,
+        0.01,
+        "I_x = m_s r_x² (full car).",
+    ),
+    SliderSpec(
+        "full.front_track_m",
+        "Front track t_f",
+        "m",
+        1.0,
+        0.8,
+        2.2,
+        0.01,
+        "Between the front wheel centres (full car).",
+    ),
+    SliderSpec(
+        "full.rear_track_m",
+        "Rear track t_r",
+        "m",
+        1.0,
+        0.8,
+        2.2,
+        0.01,
+        "Between the rear wheel centres (full car).",
+    ),
+    SliderSpec(
+        "full.front_anti_roll_bar_n_m_per_rad",
+        "Front anti-roll bar",
+        "kN·m/rad",
+        1000.0,
+        0.0,
+        100.0,
+        0.5,
+        "Moment per radian of body roll relative to the front axle (full car).",
+    ),
+    SliderSpec(
+        "full.rear_anti_roll_bar_n_m_per_rad",
+        "Rear anti-roll bar",
+        "kN·m/rad",
+        1000.0,
+        0.0,
+        100.0,
+        0.5,
+        "Moment per radian of body roll relative to the rear axle (full car).",
     ),
     *_axle_sliders("front"),
     *_axle_sliders("rear"),
@@ -789,6 +873,61 @@ def report_request(
         tire=tire_parameters(setup),
         sections=[s for s in sections if s != "parameter_study" or study is not None],
         **FREQUENCY_GRID,
+    )
+
+
+# --- The full car -------------------------------------------------------------------------------
+
+FULL_CAR_SLIDERS: Final[tuple[str, ...]] = tuple(
+    spec.path for spec in SLIDERS if spec.path.startswith("full.")
+)
+"""The sliders shown only with the full car."""
+
+
+def _per_wheel(axle: Axle, anti_roll_bar_n_m_per_rad: float) -> FullCarAxle:
+    return FullCarAxle(
+        unsprung_mass_kg=axle.unsprung_mass_kg / 2.0,
+        spring_rate_n_per_m=axle.spring_rate_n_per_m / 2.0,
+        damping_n_s_per_m=axle.damping_n_s_per_m / 2.0,
+        tire_rate_n_per_m=axle.tire_rate_n_per_m / 2.0,
+        tire_damping_n_s_per_m=axle.tire_damping_n_s_per_m / 2.0,
+        anti_roll_bar_rate_n_m_per_rad=anti_roll_bar_n_m_per_rad,
+    )
+
+
+def full_car_vehicle(setup: Setup) -> FullCarVehicle:
+    """The full car of the setup: each axle's wheel gets half the half car's axle values (the
+    half car's axles hold both wheels), so the full car on identical tracks rides as the half
+    car; the tracks, the roll inertia and the anti-roll bars are the full car's own."""
+    v, f = setup.vehicle, setup.full
+    return FullCarVehicle(
+        sprung_mass_kg=v.sprung_mass_kg,
+        pitch_radius_of_gyration_m=v.pitch_radius_of_gyration_m,
+        roll_radius_of_gyration_m=f.roll_radius_of_gyration_m,
+        front_axle_to_cg_m=v.front_axle_to_cg_m,
+        rear_axle_to_cg_m=v.rear_axle_to_cg_m,
+        front_track_m=f.front_track_m,
+        rear_track_m=f.rear_track_m,
+        front=_per_wheel(v.front, f.front_anti_roll_bar_n_m_per_rad),
+        rear=_per_wheel(v.rear, f.rear_anti_roll_bar_n_m_per_rad),
+    )
+
+
+def road_tracks(setup: Setup) -> Tracks:
+    """The tracks the road is under: the chosen ones, both for a random road."""
+    return "both" if setup.road_kind == "random" else setup.full.tracks
+
+
+def full_car_simulation_request(setup: Setup) -> FullCarSimulationRequest:
+    """The ``/full-car/simulate`` request of the setup: the half car's road, speed, duration
+    and time step, under the chosen tracks."""
+    return FullCarSimulationRequest(
+        vehicle=full_car_vehicle(setup),
+        road=road_input(setup),
+        tracks=road_tracks(setup),
+        speed_m_s=setup.speed_m_s,
+        duration_s=round(simulation_duration_s(setup), 3),
+        time_step_s=TIME_STEP_S,
     )
 
 

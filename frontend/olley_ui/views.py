@@ -71,6 +71,7 @@ def draw_readouts(gui: Gui, answer: Answer) -> None:
             pitch_bounce=r.pitch_bounce,
             wheelbase_m=answer.setup.wheelbase_m,
             half_car=r.half_car_modes,
+            full_car=answer.full.modes if answer.full is not None else None,
         )
     )
 
@@ -286,5 +287,5 @@ PANELS: tuple[Panel, ...] = (
 def draw(gui: Gui, answer: Answer) -> None:
     """Redraw every panel whose sections ``answer`` changed."""
     for panel in PANELS:
-        if panel.sections & answer.changed:
+        if panel.sections & answer.changed or (panel.draw is draw_readouts and answer.full_changed):
             panel.draw(gui, answer)

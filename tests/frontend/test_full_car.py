@@ -1,0 +1,184 @@
+"""The dashboard's full car against the API app in-process: the setup → FullCarVehicle
+conversion (per-wheel values = the half car's axle values / 2), the full-car requests of the
+pipeline (each only when its input moved), the roll readouts and rule 4, and the poses of the
+four wheels and the rolled body."""
+
+from __future__ import annotations
+
+import math
+from types import SimpleNamespace
+from typing import Any
+
+import numpy as np
+import pytest
+from fastapi.testclient import TestClient
+from olley.api.main import create_app
+from olley_ui import geometry as geo
+from olley_ui import layout, views
+from olley_ui import state as st
+from olley_ui.animation import full_car_tracks
+from olley_ui.client import OlleyApi
+from olley_ui.pipeline import Pipeline
+from olley_ui.readouts import fmt_hz
+
+FULL = st.set_value(st.Setup(), "model", "full")
+
+
+@pytest.fixture(scope="module")
+def http() -> TestClient:
+    return TestClient(create_app())
+
+
+def _api(http: TestClient) -> OlleyApi:
+    return OlleyApi("http://testserver", http=http, cache_size=0)
+
+
+def test_full_car_wheels_are_half_the_half_cars_axles(http: TestClient) -> None:
+    setup = st.set_values(
+        FULL,
+        {
+            "full.front_track_m": 1.55,
+            "full.rear_track_m": 1.52,
+            "full.roll_radius_of_gyration_m": 0.6,
+            "full.front_anti_roll_bar_n_m_per_rad": 12_000.0,
+            "full.rear_anti_roll_bar_n_m_per_rad": 3_000.0,
+        },
+    )
+    car = st.full_car_vehicle(setup)
+    v = setup.vehicle
+    for axle, half in ((car.front, v.front), (car.rear, v.rear)):
+        assert axle.unsprung_mass_kg == half.unsprung_mass_kg / 2
+        assert axle.spring_rate_n_per_m == half.spring_rate_n_per_m / 2
+        assert axle.damping_n_s_per_m == half.damping_n_s_per_m / 2
+        assert axle.tire_rate_n_per_m == half.tire_rate_n_per_m / 2
+    assert car.front.anti_roll_bar_rate_n_m_per_rad == 12_000.0
+    assert car.rear.anti_roll_bar_rate_n_m_per_rad == 3_000.0
+    assert (car.front_track_m, car.rear_track_m, car.roll_radius_of_gyration_m) == (1.55, 1.52, 0.6)
+    assert car.sprung_mass_kg == v.sprung_mass_kg
+    # The API's half car of this full car is the setup's half car: switching model keeps the ride.
+    response = http.post("/api/v1/full-car/equivalents", json=car.model_dump(mode="json"))
+    assert response.status_code == 200, response.text
+    half = response.json()["half_car"]
+    for axle in ("front", "rear"):
+        for name, value in getattr(v, axle).model_dump().items():
+            assert half[axle][name] == pytest.approx(value), (axle, name)
+    assert half["sprung_mass_kg"] == pytest.approx(v.sprung_mass_kg)
+
+
+def test_simulation_request_follows_the_road_and_its_tracks() -> None:
+    left = st.set_value(FULL, "full.tracks", "left")
+    request = st.full_car_simulation_request(left)
+    assert request.tracks == "left" and request.road == left.bump
+    assert request.duration_s == pytest.approx(st.simulation_duration_s(left), abs=1e-3)
+    random = st.set_value(left, "road_kind", "random")
+    assert st.full_car_simulation_request(random).tracks == "both"
+
+
+def test_share_link_keeps_the_full_car() -> None:
+    setup = st.set_values(
+        FULL, {"full.tracks": "right", "full.front_anti_roll_bar_n_m_per_rad": 20_000.0}
+    )
+    query = st.setup_to_query(setup)
+    assert "model=full" in query
+    back, problems = st.setup_from_query(query)
+    assert problems == [] and back == setup
+
+
+def test_pipeline_asks_for_what_the_full_car_change_moves(http: TestClient) -> None:
+    api = _api(http)
+    pipeline = Pipeline(api)
+    half = pipeline.report(st.Setup())
+    assert half.full is None and api.requests_sent == 1
+    answer = pipeline.report(FULL)  # the report is in hand: the modes and the simulation
+    assert answer.full is not None and answer.full_changed and api.requests_sent == 3
+    # The road's tracks: the full car's simulation alone.
+    left = st.set_value(FULL, "full.tracks", "left")
+    answer = pipeline.report(left)
+    assert answer.full is not None and api.requests_sent == 4
+    assert answer.full.simulation_changed and not answer.full.modes_changed
+    # An anti-roll bar: its modes and its simulation (the half car's report does not see it).
+    bar = st.set_value(left, "full.front_anti_roll_bar_n_m_per_rad", 30_000.0)
+    answer = pipeline.report(bar)
+    assert answer.full is not None and api.requests_sent == 6
+    assert answer.full.modes_changed and answer.full.simulation_changed
+    again = pipeline.report(bar)
+    assert again.requests == 0 and not again.full_changed and api.requests_sent == 6
+    back = pipeline.report(st.set_value(bar, "model", "half"))
+    assert back.full is None and back.full_changed and api.requests_sent == 6
+
+
+def _gui() -> Any:
+    return SimpleNamespace(readouts_html=SimpleNamespace(content=""))
+
+
+def test_readouts_show_the_roll_and_rule_4_of_the_full_car(http: TestClient) -> None:
+    api = _api(http)
+    pipeline = Pipeline(api)
+    passed = {}
+    for bar in (0.0, 60_000.0):
+        setup = st.set_value(FULL, "full.front_anti_roll_bar_n_m_per_rad", bar)
+        answer = pipeline.report(setup)
+        gui = _gui()
+        views.draw_readouts(gui, answer)
+        html = gui.readouts_html.content
+        modes = http.post(
+            "/api/v1/full-car/modes", json=st.full_car_vehicle(setup).model_dump(mode="json")
+        ).json()
+        assert f'id="olley-roll-hz">{fmt_hz(modes["roll_frequency_hz"])}<' in html
+        share = 100 * modes["front_roll_stiffness_share"]
+        assert f'id="olley-roll-share">{share:.1f}<' in html
+        rule4 = modes["olley_rules"][3]
+        assert f'id="olley-rule4" data-passed="{str(rule4["passed"]).lower()}"' in html
+        passed[bar] = rule4["passed"]
+    # The default full car passes rule 4 without bars; a stiff front bar makes it fail.
+    assert passed == {0.0: True, 60_000.0: False}
+    # The half car's readouts show no roll block.
+    gui = _gui()
+    views.draw_readouts(gui, pipeline.report(st.Setup()))
+    assert "olley-roll-hz" not in gui.readouts_html.content
+
+
+def test_a_left_bump_rolls_the_drawn_body(http: TestClient) -> None:
+    setup = st.set_value(FULL, "full.tracks", "left")
+    sim = _api(http).full_car_simulate(st.full_car_simulation_request(setup))
+    track, full = full_car_tracks(sim, setup)
+    assert np.max(np.abs(full.roll_rad)) > 1e-3
+    assert np.max(full.front_left_wheel_m) > 10 * np.max(np.abs(track.front_wheel_m))
+    drawing = geo.car_drawing(setup.vehicle.front_axle_to_cg_m, setup.vehicle.rear_axle_to_cg_m)
+    k = int(np.argmax(np.abs(full.roll_rad)))
+    t_s = float(track.time_s[k])
+    sample = geo.sample_track(track, t_s)
+    full_sample = geo.sample_full_track(track, full, t_s)
+    assert full_sample.roll_rad == pytest.approx(full.roll_rad[k])
+    t = geo.full_car_transforms(drawing, sample, full_sample, 1.5, 1.48)
+    # The body turns about +x by the roll (after the pitch): its left side goes up.
+    w, x, y, z = t.car.body.wxyz
+    left_up = geo.rotate_vector(t.car.body.wxyz, (0.0, 1.0, 0.0))[2]
+    assert left_up == pytest.approx(math.sin(full_sample.roll_rad), abs=2e-3)
+    assert math.isclose(w * w + x * x + y * y + z * z, 1.0)
+    # Four wheels at ±t/2.
+    assert t.front_left_wheel.position[1] == 0.75 and t.car.front_wheel.position[1] == -0.75
+    assert t.rear_left_wheel.position[1] == 0.74 and t.car.rear_wheel.position[1] == -0.74
+    # Without roll, the body is the half car's.
+    still = geo.full_car_transforms(drawing, sample, geo.FullCarSample(0.0, 0.0, 0.0), 1.5, 1.48)
+    half = geo.car_transforms(drawing, sample)
+    assert still.car.body == half.body and still.car.front_strut == half.front_strut
+
+
+def test_layout_hides_the_roll_frequency_slider_for_the_full_car() -> None:
+    handles: dict[str, Any] = {path: SimpleNamespace(visible=True) for path in st.SLIDER_BY_PATH}
+    choices: dict[str, Any] = {path: SimpleNamespace(visible=True) for path in st.CHOICES}
+    gui: Any = SimpleNamespace(
+        sliders=handles,
+        choices=choices,
+        class_html=SimpleNamespace(visible=True),
+        random_button=SimpleNamespace(visible=True),
+        full_folder=SimpleNamespace(visible=True),
+        full_note_html=SimpleNamespace(visible=True),
+    )
+    layout.show_road_widgets(gui, st.Setup())
+    assert handles["roll_frequency_hz"].visible and not gui.full_folder.visible
+    assert not choices["full.tracks"].visible
+    layout.show_road_widgets(gui, FULL)
+    assert not handles["roll_frequency_hz"].visible and gui.full_folder.visible
+    assert choices["full.tracks"].visible and gui.full_note_html.visible

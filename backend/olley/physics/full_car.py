@@ -56,7 +56,13 @@ from olley.physics._checks import (
     store_floats,
 )
 from olley.physics.constants import GRAVITY_M_S2
-from olley.physics.half_car import Axle, HalfCar, _pair_eigenvalues, pitch_bounce_equivalent
+from olley.physics.half_car import (
+    Axle,
+    HalfCar,
+    _pair_eigenvalues,
+    check_suspension_fields,
+    pitch_bounce_equivalent,
+)
 from olley.physics.olley_rules import OlleyRule, olley_rules
 from olley.physics.quarter_car import QuarterCar
 from olley.physics.road_psd import DEFAULT_BAND_CYCLES_PER_M, RoadPsd
@@ -113,20 +119,8 @@ class FullCarAxle:
     anti_roll_bar_rate_n_m_per_rad: float = 0.0
 
     def __post_init__(self) -> None:
-        store_floats(
-            self,
-            "unsprung_mass_kg",
-            "spring_rate_n_per_m",
-            "damping_n_s_per_m",
-            "tire_rate_n_per_m",
-            "tire_damping_n_s_per_m",
-            "anti_roll_bar_rate_n_m_per_rad",
-        )
-        positive("unsprung_mass_kg", self.unsprung_mass_kg)
-        positive("spring_rate_n_per_m", self.spring_rate_n_per_m)
-        non_negative("damping_n_s_per_m", self.damping_n_s_per_m)
-        positive("tire_rate_n_per_m", self.tire_rate_n_per_m)
-        non_negative("tire_damping_n_s_per_m", self.tire_damping_n_s_per_m)
+        check_suspension_fields(self)
+        store_floats(self, "anti_roll_bar_rate_n_m_per_rad")
         non_negative("anti_roll_bar_rate_n_m_per_rad", self.anti_roll_bar_rate_n_m_per_rad)
 
 

@@ -116,19 +116,24 @@ class Axle:
     tire_damping_n_s_per_m: float = 0.0
 
     def __post_init__(self) -> None:
-        store_floats(
-            self,
-            "unsprung_mass_kg",
-            "spring_rate_n_per_m",
-            "damping_n_s_per_m",
-            "tire_rate_n_per_m",
-            "tire_damping_n_s_per_m",
-        )
-        positive("unsprung_mass_kg", self.unsprung_mass_kg)
-        positive("spring_rate_n_per_m", self.spring_rate_n_per_m)
-        non_negative("damping_n_s_per_m", self.damping_n_s_per_m)
-        positive("tire_rate_n_per_m", self.tire_rate_n_per_m)
-        non_negative("tire_damping_n_s_per_m", self.tire_damping_n_s_per_m)
+        check_suspension_fields(self)
+
+
+def check_suspension_fields(axle: object) -> None:
+    """Check and store as floats the suspension fields of an axle (of the half car, or one wheel
+    of the full car): masses and rates > 0, dampers ≥ 0, each error naming its field."""
+    store_floats(
+        axle,
+        "unsprung_mass_kg",
+        "spring_rate_n_per_m",
+        "damping_n_s_per_m",
+        "tire_rate_n_per_m",
+        "tire_damping_n_s_per_m",
+    )
+    for name in ("unsprung_mass_kg", "spring_rate_n_per_m", "tire_rate_n_per_m"):
+        positive(name, getattr(axle, name))
+    for name in ("damping_n_s_per_m", "tire_damping_n_s_per_m"):
+        non_negative(name, getattr(axle, name))
 
 
 @dataclass(frozen=True)

@@ -205,3 +205,28 @@ def test_typical_presets_carry_a_full_car_whose_roll_mode_is_their_roll_frequenc
         modes = client.post("/api/v1/full-car/modes", json=full).json()
         assert modes["roll_frequency_hz"] == pytest.approx(item["roll_frequency_hz"], abs=0.005)
         assert "Gillespie" in item["sources"]["full_car.front.anti_roll_bar_rate_n_m_per_rad"]
+
+
+def test_a_road_per_track_and_its_refusals(client: TestClient) -> None:
+    """A bump left and a pothole right: the core's answer (itself checked against solve_ivp);
+    a right_road with tracks "left", or with a sampled road, is a 422 that says why."""
+    from olley.physics.roads import CosineBump, Pothole
+    from olley.physics.simulation import simulate_full_car
+
+    body = {
+        "vehicle": LECTURE_FULL_CAR,
+        "speed_m_s": 10.0,
+        "duration_s": 1.5,
+        "road": {"kind": "bump", "height_m": 0.05, "length_m": 0.5, "start_m": 2.0},
+        "right_road": {"kind": "pothole", "depth_m": 0.04, "length_m": 0.8, "start_m": 3.0},
+    }
+    data = client.post("/api/v1/full-car/simulate", json=body).json()
+    core = simulate_full_car(
+        _core(), CosineBump(0.05, 0.5, 2.0), 10.0, 1.5, right_road=Pothole(0.04, 0.8, 3.0)
+    )
+    np.testing.assert_allclose(data["roll_rad"], core.signals["roll_rad"], rtol=1e-12, atol=1e-300)
+    left = client.post("/api/v1/full-car/simulate", json={**body, "tracks": "left"})
+    assert left.status_code == 422 and 'tracks "both"' in left.json()["message"]
+    sampled = {**body, "right_road": {"kind": "random", "road_class": "C", "seed": 1}}
+    refused = client.post("/api/v1/full-car/simulate", json=sampled)
+    assert refused.status_code == 422 and "must be analytic" in refused.json()["message"]

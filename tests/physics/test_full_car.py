@@ -23,7 +23,7 @@ from olley.physics.full_car import (
 from olley.physics.half_car import half_car_response, static_axle_loads_n
 from olley.physics.random_response import half_car_random_response
 from olley.physics.road_psd import RoadPsd, iso8608_psd
-from olley.physics.roads import CosineBump
+from olley.physics.roads import CosineBump, Pothole
 from olley.physics.simulation import simulate_full_car, simulate_half_car
 from scipy.integrate import solve_ivp
 
@@ -424,3 +424,53 @@ def test_a_left_bump_against_solve_ivp_on_the_continuous_road() -> None:
     for index, name in ((2, "roll_rad"), (0, "bounce_m"), (3, "front_left_wheel_m")):
         expected = reference.y[index]
         assert np.max(np.abs(got.signals[name] - expected)) <= 1e-6 * np.max(np.abs(expected))
+
+
+def test_a_road_per_track_against_solve_ivp() -> None:
+    """A bump under the left wheels and a pothole under the right ones, each its own road: at
+    20 ms samples within 1e-6 of each signal's peak of ``solve_ivp`` on the continuous roads (M,
+    C, K written in this module); the same road on both tracks equals the one-road run (1e-12)."""
+    pothole = Pothole(0.04, 0.8, 3.0)
+    m, k = _reference_mk(CAR)
+    c = _reference_c(CAR)
+    kt = np.array([CAR.front.tire_rate_n_per_m] * 2 + [CAR.rear.tire_rate_n_per_m] * 2)
+    ct = np.array([CAR.front.tire_damping_n_s_per_m] * 2 + [CAR.rear.tire_damping_n_s_per_m] * 2)
+    speed, length = 10.0, CAR.wheelbase_m
+
+    def bump(x: float) -> tuple[float, float]:
+        if 2.0 <= x <= 2.5:
+            phase = 2 * math.pi * (x - 2.0) / 0.5
+            return 0.025 * (1 - math.cos(phase)), 0.025 * 2 * math.pi / 0.5 * math.sin(phase)
+        return 0.0, 0.0
+
+    def hole(x: float) -> tuple[float, float]:
+        if 3.0 <= x <= 3.8:
+            phase = 2 * math.pi * (x - 3.0) / 0.8
+            return -0.02 * (1 - math.cos(phase)), -0.02 * 2 * math.pi / 0.8 * math.sin(phase)
+        return 0.0, 0.0
+
+    def rhs(t: float, state: np.ndarray) -> np.ndarray:
+        q, v = state[:7], state[7:]
+        x = speed * t
+        roads = [bump(x), hole(x), bump(x - length), hole(x - length)]
+        z0 = np.array([r[0] for r in roads])
+        dz0 = np.array([r[1] for r in roads]) * speed
+        force = np.zeros(7)
+        force[3:] = kt * z0 + ct * dz0
+        return np.concatenate([v, np.linalg.solve(m, force - c @ v - k @ q)])
+
+    times = np.arange(0, 2.0 + 1e-9, 0.02)
+    reference = solve_ivp(
+        rhs, (0, 2.0), np.zeros(14), t_eval=times, max_step=2e-5, rtol=1e-10, atol=1e-12
+    )
+    got = simulate_full_car(CAR, BUMP, speed, 2.0, time_step_s=0.02, right_road=pothole)
+    for index, name in ((2, "roll_rad"), (1, "pitch_rad"), (4, "front_right_wheel_m")):
+        expected = reference.y[index]
+        assert np.max(np.abs(got.signals[name] - expected)) <= 1e-6 * np.max(np.abs(expected))
+    same = simulate_full_car(CAR, BUMP, speed, 2.0, right_road=BUMP)
+    one = simulate_full_car(CAR, BUMP, speed, 2.0)
+    for name in ("bounce_m", "rear_left_tire_force_n"):
+        scale = np.max(np.abs(one.signals[name]))
+        assert np.max(np.abs(same.signals[name] - one.signals[name])) <= 1e-12 * scale
+    with pytest.raises(ValueError, match="right_road"):
+        simulate_full_car(CAR, BUMP, speed, 2.0, "left", right_road=pothole)

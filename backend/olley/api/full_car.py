@@ -186,6 +186,7 @@ def simulation_answer(body: FullCarSimulationRequest) -> dict[str, Any]:
             body.tracks,
             body.time_step_s,
             body.start_distance_m,
+            None if body.right_road is None else convert.road(body.right_road),
         )
     except ImpulsiveStepError as error:
         raise InputError(("body", "road", "rise_length_m"), str(error)) from None

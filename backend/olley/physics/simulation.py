@@ -458,7 +458,7 @@ def _piece_at(pieces: tuple[RoadPiece, ...], distance_m: float) -> RoadPiece:
 
 def _analytic_run(
     model: _Model,
-    pieces: tuple[RoadPiece, ...],
+    pieces: list[tuple[RoadPiece, ...]],
     wheel_start_m: list[float],
     speed_m_s: float,
     x0: FloatArray,
@@ -475,8 +475,8 @@ def _analytic_run(
 
     # Where a wheel passes from one piece to the next, snapped onto the grid when within 1e-9.
     crossings: set[float] = set()
-    for x_wheel in wheel_start_m:
-        for piece in pieces[1:]:
+    for x_wheel, wheel_pieces in zip(wheel_start_m, pieces, strict=True):
+        for piece in wheel_pieces[1:]:
             t = (piece.start_m - x_wheel) / speed_m_s
             if 0.0 < t < t_end:
                 k = round(t / delta)
@@ -485,7 +485,10 @@ def _analytic_run(
     intervals = []
     for lo, hi in itertools.pairwise(edges):
         mid = 0.5 * (lo + hi)
-        under = [_piece_at(pieces, x + speed_m_s * mid) for x in wheel_start_m]
+        under = [
+            _piece_at(wheel_pieces, x + speed_m_s * mid)
+            for x, wheel_pieces in zip(wheel_start_m, pieces, strict=True)
+        ]
         intervals.append(_interval(model, under, wheel_start_m, speed_m_s, lo, hi))
 
     # Grid steps that hold a crossing (off the grid) are split there.
@@ -991,8 +994,7 @@ class _Simulated:
 
     time_s: FloatArray
     front_distance_m: FloatArray
-    road_front_m: FloatArray
-    road_rear_m: FloatArray
+    road_inputs_m: FloatArray
     outputs: FloatArray
     lowest: FloatArray
     highest: FloatArray
@@ -1005,20 +1007,22 @@ class _Simulated:
 def _simulate(
     model: _Model,
     static_state: Callable[[FloatArray], FloatArray],
-    road: Road,
+    roads: list[Road],
+    offsets_m: list[float],
     tire_damped: bool,
-    wheelbase_m: float,
     speed_m_s: float,
     duration_s: float,
     time_step_s: float,
     start_distance_m: float,
     floors: FloatArray,
 ) -> _Simulated:
-    """Drive a model with two road inputs, the front wheels' road and the rear wheels' (the same
-    road L later), exactly: the engine of :func:`simulate_half_car` and :func:`simulate_full_car`.
+    """Drive a model whose inputs are roads under its wheels, exactly: the engine of
+    :func:`simulate_half_car` and :func:`simulate_full_car`.
 
-    ``static_state`` maps the road under the (front, rear) wheels at t = 0 to the static
-    displacements q (the first half of the state); ``floors`` are the outputs' lift-off bounds.
+    Input w of the model is ``roads[w]`` at x_f + ``offsets_m[w]`` (the rear wheels L behind).
+    ``static_state`` maps the inputs at t = 0 to the static displacements q (the first half of
+    the state); ``floors`` are the outputs' lift-off bounds. A sampled profile must be the road of
+    every input (one profile, the wheels L apart).
     """
     positive("speed_m_s", speed_m_s)
     positive("duration_s", duration_s)
@@ -1033,31 +1037,45 @@ def _simulate(
             f"limit of {MAX_SIMULATION_SAMPLES}; use a longer time step or a shorter duration"
         )
     samples = math.floor(steps + 1e-9) + 1
-    pieces = road_pieces(road)
-    if isinstance(road, Step) and tire_damped and pieces is not None and len(pieces) == 2:
-        raise ImpulsiveStepError()
+    pieces = [road_pieces(road) for road in roads]
+    for road, road_piece_list in zip(roads, pieces, strict=True):
+        zero_rise = road_piece_list is not None and len(road_piece_list) == 2
+        if isinstance(road, Step) and tire_damped and zero_rise:
+            raise ImpulsiveStepError()
+    sampled = [p is None for p in pieces]
+    if any(sampled) and not all(road is roads[0] for road in roads):
+        raise ValueError(
+            "a sampled or random profile must be the road under every wheel (one profile); "
+            "two different roads must both be analytic (bump, pothole, step, sine)"
+        )
 
     time_s = np.arange(samples, dtype=np.float64) * time_step_s
     front_distance = start_distance_m + speed_m_s * time_s
-    road_front = road_elevation_m(road, front_distance)
-    road_rear = road_elevation_m(road, front_distance - wheelbase_m)
-    wheels = [start_distance_m, start_distance_m - wheelbase_m]
-    per_sample = _inner_grid(model, pieces, speed_m_s, samples, time_step_s)
+    elevations = np.stack(
+        [
+            road_elevation_m(road, front_distance + o)
+            for road, o in zip(roads, offsets_m, strict=True)
+        ],
+        axis=1,
+    )
+    wheels = [start_distance_m + o for o in offsets_m]
+    every_piece = None if any(sampled) else tuple(p for wheel in pieces if wheel for p in wheel)
+    per_sample = _inner_grid(model, every_piece, speed_m_s, samples, time_step_s)
     inner_step = time_step_s / per_sample
     n = model.a.shape[0] // 2
     with np.errstate(over="ignore", invalid="ignore"):  # checked below
         x0 = np.zeros(2 * n)
-        x0[:n] = static_state(np.array([road_front[0], road_rear[0]]))
-        if pieces is None:
+        x0[:n] = static_state(elevations[0])
+        if any(sampled):
+            road = roads[0]
             assert isinstance(road, SampledProfile)
             run = _sampled_run(model, road, wheels, speed_m_s, x0, samples, inner_step, per_sample)
         else:
+            analytic = [p for p in pieces if p is not None]
             run = _analytic_run(
-                model, pieces, wheels, speed_m_s, x0, samples, inner_step, per_sample
+                model, analytic, wheels, speed_m_s, x0, samples, inner_step, per_sample
             )
-        inputs = np.concatenate(
-            [np.stack([road_front, road_rear], axis=1), run.road_velocity], axis=1
-        )
+        inputs = np.concatenate([elevations, run.road_velocity], axis=1)
         outputs = run.states @ model.c.T + inputs @ model.d.T
         lowest, highest, t_low, t_high, flags, lift_off = _extremes(model, run, floors, samples)
     if not (
@@ -1071,8 +1089,7 @@ def _simulate(
     return _Simulated(
         time_s,
         front_distance,
-        road_front,
-        road_rear,
+        elevations,
         outputs,
         lowest,
         highest,
@@ -1165,21 +1182,17 @@ def simulate_half_car(
         lambda z0: np.asarray(
             np.linalg.solve(mats.stiffness, mats.road_stiffness @ z0), dtype=np.float64
         ),
-        road,
+        [road, road],
+        [0.0, -car.wheelbase_m],
         tire_damped,
-        car.wheelbase_m,
         speed_m_s,
         duration_s,
         time_step_s,
         start_distance_m,
         floors,
     )
-    time_s, front_distance, road_front, road_rear = (
-        run.time_s,
-        run.front_distance_m,
-        run.road_front_m,
-        run.road_rear_m,
-    )
+    time_s, front_distance = run.time_s, run.front_distance_m
+    road_front, road_rear = run.road_inputs_m[:, 0].copy(), run.road_inputs_m[:, 1].copy()
     outputs, lowest, highest, t_low, t_high, flags, lift_off = (
         run.outputs,
         run.lowest,
@@ -1220,7 +1233,8 @@ class FullCarSimulation:
     time_s, front_distance_m : ndarray
         As :class:`HalfCarSimulation`'s.
     road_front_m, road_rear_m : ndarray
-        The road under the front wheels (x_f) and the rear wheels (x_f − L) of its track(s) [m].
+        The road under the front wheels (x_f) and the rear wheels (x_f − L) of its track(s), the
+        left track's when each track has its own road [m].
     tracks : {"both", "left", "right"}
         Which wheels the road is under.
     signals : dict of str to ndarray
@@ -1263,6 +1277,7 @@ def simulate_full_car(
     tracks: Tracks = "both",
     time_step_s: float = 0.005,
     start_distance_m: float = 0.0,
+    right_road: Road | None = None,
 ) -> FullCarSimulation:
     """Simulate the full car driving over a road under both tracks, or one (the other flat).
 
@@ -1276,6 +1291,9 @@ def simulate_full_car(
         As :func:`simulate_half_car`.
     tracks : {"both", "left", "right"}
         The wheels the road is under; "left" puts a bump under the left wheels only.
+    right_road : Road, optional
+        A road of its own under the right wheels (``road`` then under the left ones, ``tracks``
+        "both"); both must be analytic (bump, pothole, step, sine).
 
     Returns
     -------
@@ -1299,7 +1317,15 @@ def simulate_full_car(
     """
     if tracks not in TRACK_INPUTS:
         raise ValueError('tracks must be "both", "left" or "right"')
-    combo = np.array(TRACK_INPUTS[tracks])  # (corner, input)
+    length = car.wheelbase_m
+    if right_road is None:  # one road: the (front, rear) inputs to the corners of the tracks
+        combo = np.array(TRACK_INPUTS[tracks])  # (corner, input)
+        roads, offsets = [road, road], [0.0, -length]
+    else:  # a road per track: each corner its own input
+        if tracks != "both":
+            raise ValueError('a right_road goes with tracks "both" (road left, right_road right)')
+        combo = np.eye(4)
+        roads, offsets = [road, right_road, road, right_road], [0.0, 0.0, -length, -length]
     a, b = full_car_state_space(car)
     mats = full_car_matrices(car)
     corners = car.corners()
@@ -1327,9 +1353,9 @@ def simulate_full_car(
         lambda z0: np.asarray(
             np.linalg.solve(mats.stiffness, mats.road_stiffness @ (combo @ z0)), dtype=np.float64
         ),
-        road,
+        roads,
+        offsets,
         tire_damped,
-        car.wheelbase_m,
         speed_m_s,
         duration_s,
         time_step_s,
@@ -1341,8 +1367,8 @@ def simulate_full_car(
     return FullCarSimulation(
         time_s=run.time_s,
         front_distance_m=run.front_distance_m,
-        road_front_m=run.road_front_m,
-        road_rear_m=run.road_rear_m,
+        road_front_m=run.road_inputs_m[:, 0].copy(),
+        road_rear_m=run.road_inputs_m[:, -2 if right_road is not None else 1].copy(),
         tracks=tracks,
         signals={name: run.outputs[:, k].copy() for k, name in enumerate(names)},
         static_loads_n=(float(static[0]), float(static[1]), float(static[2]), float(static[3])),

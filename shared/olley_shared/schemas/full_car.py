@@ -6,14 +6,19 @@ half car's axles hold both wheels); ``/full-car/equivalents`` gives the half car
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, Self
 
-from pydantic import ConfigDict, Field, create_model
+from pydantic import ConfigDict, Field, create_model, model_validator
 from pydantic.config import JsonDict
 
 from olley_shared.schemas.comfort import ComfortWords
 from olley_shared.schemas.common import ApiModel, FrequencyGrid, curve, phase, quantity
-from olley_shared.schemas.half_car import HalfCarVehicle, SignalExtremesOut, SimulationRun
+from olley_shared.schemas.half_car import (
+    HalfCarVehicle,
+    RoadInput,
+    SignalExtremesOut,
+    SimulationRun,
+)
 from olley_shared.schemas.pitch_bounce import OlleyRuleOut
 from olley_shared.schemas.quarter_car import QuarterCarVehicle
 from olley_shared.schemas.random_response import SpatialBand
@@ -327,6 +332,28 @@ class FullCarSimulationRequest(SimulationRun):
         "road under those wheels only, the other track flat: a one-sided bump rolls the body). "
         'Default "both".',
     )
+    right_road: RoadInput | None = Field(
+        default=None,
+        description="A road of its own under the right wheels (then `road` is under the left "
+        'ones, and tracks is "both"): a bump left and a pothole right. Both analytic (bump, '
+        "pothole, step, sine). Default null: `road` as `tracks` says.",
+    )
+
+    @model_validator(mode="after")
+    def _right_road(self) -> Self:
+        if self.right_road is None:
+            return self
+        if self.tracks != "both":
+            raise ValueError(
+                f'right_road goes with tracks "both" (road left, right_road right), got '
+                f'tracks "{self.tracks}"'
+            )
+        for name, road in (("road", self.road), ("right_road", self.right_road)):
+            if road.kind in ("samples", "random"):
+                raise ValueError(
+                    f'with a right_road both roads must be analytic: {name} is "{road.kind}"'
+                )
+        return self
 
 
 def _signal_lists() -> dict[str, Any]:

@@ -295,6 +295,35 @@ def full_car_state_space(car: FullCar) -> tuple[FloatArray, FloatArray]:
     return a, b
 
 
+def corner_outputs(mats: FullCarMatrices) -> tuple[FloatArray, FloatArray]:
+    """The output rows of each corner's suspension travel and dynamic tire force.
+
+    Returns
+    -------
+    c : ndarray, shape (8, 14)
+        On the state x = (q, q̇): the four travels d = S q, then the four tire forces.
+    d : ndarray, shape (8, 8)
+        On the input u = (z_0, ż_0) per corner.
+
+    Notes
+    -----
+    The travel is S q; the tire force k_t (z_0 − z_w) + c_t (ż_0 − ż_w) = K_0ᵀ (u_z − q) +
+    C_0ᵀ (u_ż − q̇), K_0 and C_0 holding each tire on its wheel's row (compression positive).
+
+    References
+    ----------
+    Wong Fig 7.3; lecture slide "Quarter car model" (the dynamic tire load).
+    """
+    c = np.zeros((8, 14))
+    d = np.zeros((8, 8))
+    c[:4, :7] = mats.deflection
+    c[4:, :7] = -mats.road_stiffness.T
+    c[4:, 7:] = -mats.road_damping.T
+    d[4:, :4] = mats.road_stiffness.T[:, 3:]
+    d[4:, 4:] = mats.road_damping.T[:, 3:]
+    return c, d
+
+
 def roll_stiffness_n_m_per_rad(car: FullCar) -> tuple[float, float]:
     """The suspension roll stiffness of the front and rear axles [N·m/rad].
 
@@ -634,8 +663,7 @@ def full_car_response(
     forcing = road @ mats.road_stiffness.T + s[:, None] * (road @ mats.road_damping.T)
     q = np.asarray(np.linalg.solve(dynamic, forcing[:, :, None])[:, :, 0], dtype=np.complex128)
     travel = mats.deflection @ q.T  # (4, F)
-    k_t = np.array([axle.tire_rate_n_per_m for _, _, axle, _ in car.corners()])
-    c_t = np.array([axle.tire_damping_n_s_per_m for _, _, axle, _ in car.corners()])
+    k_t, c_t = np.diag(mats.road_stiffness[3:]), np.diag(mats.road_damping[3:])
     tire = k_t[:, None] + s[None, :] * c_t[:, None]
     load = tire * (road.T - q[:, 3:].T)
     return FullCarResponse(
@@ -799,9 +827,6 @@ def full_car_random_response(
         )
     a, b = full_car_state_space(car)
     mats = full_car_matrices(car)
-    corners = car.corners()
-    k_t = np.array([axle.tire_rate_n_per_m for _, _, axle, _ in corners])
-    c_t = np.array([axle.tire_damping_n_s_per_m for _, _, axle, _ in corners])
     # outputs: seat, pitch and roll acceleration, 4 travels, 4 tire loads
     c = np.zeros((11, 14))
     d = np.zeros((11, 8))
@@ -809,10 +834,7 @@ def full_car_random_response(
     d[0] = b[7] - x * b[8] + y * b[9]
     c[1], d[1] = a[8], b[8]
     c[2], d[2] = a[9], b[9]
-    c[3:7, :7] = mats.deflection
-    for i in range(4):
-        c[7 + i, 3 + i], c[7 + i, 10 + i] = -k_t[i], -c_t[i]
-        d[7 + i, i], d[7 + i, 4 + i] = k_t[i], c_t[i]
+    c[3:], d[3:] = corner_outputs(mats)
     # inputs: (front, rear) × (same road on both tracks, opposite roads)
     combos = np.array(
         [[1.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 1.0], [1.0, -1.0, 0.0, 0.0], [0.0, 0.0, 1.0, -1.0]]

@@ -55,6 +55,7 @@ from olley_shared.vocabulary import (
 from olley.physics._checks import finite, positive
 from olley.physics.full_car import (
     FullCar,
+    corner_outputs,
     full_car_matrices,
     full_car_state_space,
     static_corner_loads_n,
@@ -1328,16 +1329,10 @@ def simulate_full_car(
         roads, offsets = [road, right_road, road, right_road], [0.0, 0.0, -length, -length]
     a, b = full_car_state_space(car)
     mats = full_car_matrices(car)
-    corners = car.corners()
-    k_t = np.array([axle.tire_rate_n_per_m for _, _, axle, _ in corners])
-    c_t = np.array([axle.tire_damping_n_s_per_m for _, _, axle, _ in corners])
     c = np.zeros((15, 14))
     d = np.zeros((15, 8))
     c[:7, :7] = np.eye(7)
-    c[7:11, :7] = mats.deflection
-    for i in range(4):
-        c[11 + i, 3 + i], c[11 + i, 10 + i] = -k_t[i], -c_t[i]
-        d[11 + i, i], d[11 + i, 4 + i] = k_t[i], c_t[i]
+    c[7:], d[7:] = corner_outputs(mats)
     model = _Model(
         a,
         np.concatenate([b[:, :4] @ combo, b[:, 4:] @ combo], axis=1),
@@ -1347,7 +1342,7 @@ def simulate_full_car(
     static = static_corner_loads_n(car)
     floors = np.full(15, -np.inf)
     floors[11:] = -static
-    tire_damped = bool(np.any(c_t > 0.0))
+    tire_damped = bool(np.any(mats.road_damping > 0.0))
     run = _simulate(
         model,
         lambda z0: np.asarray(

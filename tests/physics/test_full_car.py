@@ -4,6 +4,7 @@ corner geometry, the half car it must equal on identical tracks, and the rigid-t
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 
 import numpy as np
 import pytest
@@ -390,82 +391,76 @@ def test_left_and_right_add_up_to_both_and_a_left_bump_rolls_left_up() -> None:
     assert roll[first] > 0.0
 
 
-def test_a_left_bump_against_solve_ivp_on_the_continuous_road() -> None:
-    """The left-only run at 20 ms samples against ``scipy.integrate.solve_ivp`` of
-    M q̈ + C q̇ + K q = K_0 z_0 with M, K written in this module and the continuous bump under the
-    left wheels (max step 20 µs): within 1e-6 of each signal's peak at every sample."""
-    m, k = _reference_mk(CAR)
-    c = _reference_c(CAR)
-    kt = np.array([CAR.front.tire_rate_n_per_m] * 2 + [CAR.rear.tire_rate_n_per_m] * 2)
-    ct = np.array([CAR.front.tire_damping_n_s_per_m] * 2 + [CAR.rear.tire_damping_n_s_per_m] * 2)
-    speed, length = 10.0, CAR.wheelbase_m
+Profile = Callable[[float], tuple[float, float]]
+"""A continuous road: x [m] → (elevation [m], slope dz/dx [-])."""
+
+
+def _cosine(start: float, length: float, amplitude: float) -> Profile:
+    """A 1 − cos bump (amplitude > 0) or pothole (< 0) of peak 2·amplitude, written here."""
 
     def road(x: float) -> tuple[float, float]:
-        if 2.0 <= x <= 2.5:
-            phase = 2 * math.pi * (x - 2.0) / 0.5
-            return 0.025 * (1 - math.cos(phase)), 0.025 * 2 * math.pi / 0.5 * math.sin(phase)
+        if start <= x <= start + length:
+            phase = 2 * math.pi * (x - start) / length
+            return amplitude * (1 - math.cos(phase)), amplitude * 2 * math.pi / length * math.sin(
+                phase
+            )
         return 0.0, 0.0
 
-    def rhs(t: float, state: np.ndarray) -> np.ndarray:
-        q, v = state[:7], state[7:]
-        front, front_rate = road(speed * t)
-        rear, rear_rate = road(speed * t - length)
-        z0 = np.array([front, 0.0, rear, 0.0])
-        dz0 = np.array([front_rate, 0.0, rear_rate, 0.0]) * speed
-        force = np.zeros(7)
-        force[3:] = kt * z0 + ct * dz0
-        return np.concatenate([v, np.linalg.solve(m, force - c @ v - k @ q)])
-
-    times = np.arange(0, 2.0 + 1e-9, 0.02)
-    reference = solve_ivp(
-        rhs, (0, 2.0), np.zeros(14), t_eval=times, max_step=2e-5, rtol=1e-10, atol=1e-12
-    )
-    got = simulate_full_car(CAR, BUMP, speed, 2.0, "left", time_step_s=0.02)
-    for index, name in ((2, "roll_rad"), (0, "bounce_m"), (3, "front_left_wheel_m")):
-        expected = reference.y[index]
-        assert np.max(np.abs(got.signals[name] - expected)) <= 1e-6 * np.max(np.abs(expected))
+    return road
 
 
-def test_a_road_per_track_against_solve_ivp() -> None:
-    """A bump under the left wheels and a pothole under the right ones, each its own road: at
-    20 ms samples within 1e-6 of each signal's peak of ``solve_ivp`` on the continuous roads (M,
-    C, K written in this module); the same road on both tracks equals the one-road run (1e-12)."""
-    pothole = Pothole(0.04, 0.8, 3.0)
+def _flat(x: float) -> tuple[float, float]:
+    return 0.0, 0.0
+
+
+def _reference_drive(left: Profile, right: Profile, speed: float, step: float) -> np.ndarray:
+    """``scipy.integrate.solve_ivp`` (max step 20 µs) of M q̈ + C q̇ + K q = K_0 z_0 + C_0 ż_0 with
+    M, C, K written in this module, the roads continuous under each track, the rear wheels L
+    behind: q at t = 0, step, ... 2 s, from rest."""
     m, k = _reference_mk(CAR)
     c = _reference_c(CAR)
     kt = np.array([CAR.front.tire_rate_n_per_m] * 2 + [CAR.rear.tire_rate_n_per_m] * 2)
     ct = np.array([CAR.front.tire_damping_n_s_per_m] * 2 + [CAR.rear.tire_damping_n_s_per_m] * 2)
-    speed, length = 10.0, CAR.wheelbase_m
-
-    def bump(x: float) -> tuple[float, float]:
-        if 2.0 <= x <= 2.5:
-            phase = 2 * math.pi * (x - 2.0) / 0.5
-            return 0.025 * (1 - math.cos(phase)), 0.025 * 2 * math.pi / 0.5 * math.sin(phase)
-        return 0.0, 0.0
-
-    def hole(x: float) -> tuple[float, float]:
-        if 3.0 <= x <= 3.8:
-            phase = 2 * math.pi * (x - 3.0) / 0.8
-            return -0.02 * (1 - math.cos(phase)), -0.02 * 2 * math.pi / 0.8 * math.sin(phase)
-        return 0.0, 0.0
+    length = CAR.wheelbase_m
 
     def rhs(t: float, state: np.ndarray) -> np.ndarray:
         q, v = state[:7], state[7:]
         x = speed * t
-        roads = [bump(x), hole(x), bump(x - length), hole(x - length)]
+        roads = [left(x), right(x), left(x - length), right(x - length)]
         z0 = np.array([r[0] for r in roads])
         dz0 = np.array([r[1] for r in roads]) * speed
         force = np.zeros(7)
         force[3:] = kt * z0 + ct * dz0
         return np.concatenate([v, np.linalg.solve(m, force - c @ v - k @ q)])
 
-    times = np.arange(0, 2.0 + 1e-9, 0.02)
-    reference = solve_ivp(
+    times = np.arange(0, 2.0 + 1e-9, step)
+    solution = solve_ivp(
         rhs, (0, 2.0), np.zeros(14), t_eval=times, max_step=2e-5, rtol=1e-10, atol=1e-12
     )
+    result: np.ndarray = solution.y
+    return result
+
+
+def test_a_left_bump_against_solve_ivp_on_the_continuous_road() -> None:
+    """The left-only run at 20 ms samples against :func:`_reference_drive` with the bump under the
+    left wheels: within 1e-6 of each signal's peak at every sample."""
+    reference = _reference_drive(_cosine(2.0, 0.5, 0.025), _flat, 10.0, 0.02)
+    got = simulate_full_car(CAR, BUMP, 10.0, 2.0, "left", time_step_s=0.02)
+    for index, name in ((2, "roll_rad"), (0, "bounce_m"), (3, "front_left_wheel_m")):
+        expected = reference[index]
+        assert np.max(np.abs(got.signals[name] - expected)) <= 1e-6 * np.max(np.abs(expected))
+
+
+def test_a_road_per_track_against_solve_ivp() -> None:
+    """A bump under the left wheels and a pothole under the right ones, each its own road: at
+    20 ms samples within 1e-6 of each signal's peak of :func:`_reference_drive`; the same road on
+    both tracks equals the one-road run (1e-12)."""
+    pothole = Pothole(0.04, 0.8, 3.0)
+    speed = 10.0
+    reference = _reference_drive(_cosine(2.0, 0.5, 0.025), _cosine(3.0, 0.8, -0.02), speed, 0.02)
     got = simulate_full_car(CAR, BUMP, speed, 2.0, time_step_s=0.02, right_road=pothole)
     for index, name in ((2, "roll_rad"), (1, "pitch_rad"), (4, "front_right_wheel_m")):
-        expected = reference.y[index]
+        expected = reference[index]
         assert np.max(np.abs(got.signals[name] - expected)) <= 1e-6 * np.max(np.abs(expected))
     same = simulate_full_car(CAR, BUMP, speed, 2.0, right_road=BUMP)
     one = simulate_full_car(CAR, BUMP, speed, 2.0)

@@ -1,9 +1,13 @@
-"""Every script of ``examples/`` runs, as a user runs it, against a live API (issue 12 item 5)."""
+"""Every script of ``examples/`` runs, as a user runs it (``python examples/NN_*.py``), and prints
+numbers that agree with independent references: the lecture's worked values, closed forms and
+equations of motion written out here (issue 12 item 5, issue 14 part 3)."""
 
 from __future__ import annotations
 
+import math
 import re
 import socket
+import struct
 import subprocess
 import sys
 import time
@@ -11,7 +15,9 @@ from collections.abc import Iterator
 from pathlib import Path
 
 import httpx
+import numpy as np
 import pytest
+from scipy.optimize import minimize_scalar
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -63,3 +69,160 @@ def test_the_design_sweep_example_prints_the_best_design(api_url: str) -> None:
     assert best and optimum, out
     assert float(optimum.group(1)) <= float(best.group(1)) + 1e-3
     assert float(best.group(2)) <= 15.0 and float(optimum.group(2)) <= 15.0 + 0.05
+
+
+# --- 01 to 04 (issue 14 part 3) ---------------------------------------------------------------
+
+# MECA0525 "Comfort and road holding", quarter-car worked example, and the damper of the API's
+# "lecture-damped" example that the scripts use.
+M_S, M_US, K_S, K_TR, C_SH = 1814.0, 181.0, 88_000.0, 704_000.0, 7580.0
+NUMBER = r"([-+]?[0-9]+(?:\.[0-9]+)?)"
+
+
+def _run(script: str, *args: str, cwd: Path | None = None) -> str:
+    done = subprocess.run(
+        [sys.executable, str(ROOT / "examples" / script), *args],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        check=True,
+        cwd=cwd,
+    )
+    return done.stdout
+
+
+def _numbers(pattern: str, out: str) -> list[float]:
+    match = re.search(pattern, out)
+    assert match, f"{pattern!r} not in:\n{out}"
+    return [float(group) for group in match.groups()]
+
+
+def _printed_path(out: str) -> str:
+    match = re.search(r"^wrote (.+)$", out, flags=re.MULTILINE)
+    assert match, out
+    return match.group(1)
+
+
+def _body_transmissibility(f_hz: float) -> float:
+    """|Z1/Z0| of the damped quarter car, solved here from its two equations of motion:
+    m_s z1'' + c (z1' − z2') + k_s (z1 − z2) = 0 and
+    m_us z2'' − c (z1' − z2') − k_s (z1 − z2) + k_tr (z2 − z0) = 0."""
+    w = 2.0 * math.pi * f_hz
+    k = K_S + 1j * w * C_SH
+    return abs(K_TR * k / ((k - M_S * w**2) * (k + K_TR - M_US * w**2) - k**2))
+
+
+def _check_quarter_car(out: str) -> None:
+    """The quarter-car block printed by 01 and 02, against the lecture and the equations of
+    motion."""
+    body, body_approx = _numbers(rf"body\s+{NUMBER} Hz\s+{NUMBER} Hz", out)
+    hop, hop_approx = _numbers(rf"wheel hop\s+{NUMBER} Hz\s+{NUMBER} Hz", out)
+    # Lecture: "exact" 1.0445 Hz and 10.534 Hz (the slide's 1.0442 Hz follows from its rounded
+    # ω² = 43.043; the exact root is 43.069 s⁻²).
+    assert abs(body - 1.0445) <= 5e-4 and abs(hop - 10.534) <= 5e-4
+    # Lecture: approximate f_Body = 1,0451 Hz and f_Wheel = 10,528 Hz (1.045 and 10.53 Hz).
+    assert abs(body_approx - 1.0451) <= 5e-4 and abs(hop_approx - 10.528) <= 5e-4
+    assert round(body_approx, 3) == 1.045 and round(hop_approx, 2) == 10.53
+    # Damped modes: eigenvalues of the state matrix of the same equations of motion.
+    mass = np.diag([M_S, M_US])
+    stiffness = np.array([[K_S, -K_S], [-K_S, K_S + K_TR]])
+    damping = np.array([[C_SH, -C_SH], [-C_SH, C_SH]])
+    inv = np.linalg.inv(mass)
+    state = np.block([[np.zeros((2, 2)), np.eye(2)], [-inv @ stiffness, -inv @ damping]])
+    poles = sorted((p for p in np.linalg.eigvals(state) if p.imag > 0), key=abs)
+    for name, pole in zip(("body", "wheel hop"), poles, strict=True):
+        f, zeta = _numbers(rf"  {name}\s+{NUMBER} Hz, damping ratio {NUMBER}", out)
+        assert abs(f - abs(pole) / (2 * math.pi)) <= 1e-4
+        assert abs(zeta + pole.real / abs(pole)) <= 1e-3
+    # Peak of |Z1/Z0|: the script's is on a 4000-point log grid 0.1-30 Hz (steps of 0.14 %);
+    # the reference maximises the closed form above.
+    peak_value, peak_hz = _numbers(rf"\|Z1/Z0\| = {NUMBER} at {NUMBER} Hz", out)
+    best = minimize_scalar(
+        lambda f: -_body_transmissibility(f),
+        bounds=(0.5, 2.0),
+        method="bounded",
+        options={"xatol": 1e-7},
+    )
+    assert abs(peak_hz - best.x) <= 2e-3
+    assert abs(peak_value + best.fun) <= 1e-3
+
+
+def test_the_quarter_car_api_example_prints_the_lecture_frequencies(api_url: str) -> None:
+    """01_quarter_car_api.py: exact and approximate body and wheel-hop frequencies as the
+    lecture's worked example gives them (MECA0525, quarter car: 1.0445/10.534 Hz exact,
+    1.0451/10.528 Hz approximate), damped modes as the eigenvalues of the equations of motion,
+    and the peak body transmissibility as the maximum of the closed-form |Z1/Z0|."""
+    _check_quarter_car(_run("01_quarter_car_api.py", "--api", api_url))
+
+
+def test_the_core_example_prints_the_api_numbers_and_the_pitch_bounce_exercise(
+    api_url: str,
+) -> None:
+    """02_core_without_server.py: the quarter car as 01 (same references, and the same printed
+    lines as through the API), and the lecture's pitch-bounce exercise (MECA0525, "Exercise"
+    slide: D1 = 34.43 s⁻², D2 = 6.83 m/s², D3 = 39.26 s⁻²; ω² = 31.17 and 42.52 s⁻², i.e.
+    0.889 Hz and 1.038 Hz; oscillation centres −2.09 m and +0.84 m)."""
+    out = _run("02_core_without_server.py")
+    _check_quarter_car(out)
+    through_api = _run("01_quarter_car_api.py", "--api", api_url)
+    assert through_api.strip() in out
+    assert "D1 = 34.43 1/s², D2 = 6.83 m/s², D3 = 39.26 1/s²" in out
+    f1, l1 = _numbers(rf"mode 1: {NUMBER} Hz, bounce, oscillation centre {NUMBER} m", out)
+    f2, l2 = _numbers(rf"mode 2: {NUMBER} Hz, pitch, oscillation centre {NUMBER} m", out)
+    assert abs(f1 - 0.889) <= 5e-4 and abs(f2 - 1.038) <= 5e-4
+    # The slide's centres come from the rounded ω² (l0 = D2/(ω² − D1)): 1e-2 m.
+    assert abs(l1 + 2.09) <= 1e-2 and abs(l2 - 0.84) <= 1e-2
+
+
+def test_the_wheelbase_filter_example_prints_the_closed_forms(api_url: str) -> None:
+    """03_wheelbase_filter.py: for L = 2.815 m (lecture pitch-bounce car) at 10, 20, 30 m/s,
+    bounce is filtered out where λ = 2L/(2k+1), i.e. f = V(k + ½)/L, k = 0, 1, ..., and pitch
+    where λ = L/k, f = kV/L, k = 1, 2, ... (lecture MECA0525, wheelbase filtering: pitch input
+    only at λ_s = 2L and 2L/k, k = 3, 5 ...; bounce input only at λ_s = L and L/k), every one
+    between 0.5 and 20 Hz; the gains are |cos(πLf/V)| and |sin(πLf/V)| (Gillespie Fig 5.29)."""
+    out = _run("03_wheelbase_filter.py", "--api", api_url)
+    wheelbase = 2.815
+    blocks = re.split(r"^V = ", out, flags=re.MULTILINE)[1:]
+    assert len(blocks) == 3, out
+    for speed, block in zip((10.0, 20.0, 30.0), blocks, strict=True):
+        assert block.startswith(f"{speed:.0f} m/s")
+        lines = dict(re.findall(r"(bounce|pitch) filtered out .* at \[Hz\]: (.*)", block))
+        no_bounce = [float(x) for x in lines["bounce"].split()]
+        no_pitch = [float(x) for x in lines["pitch"].split()]
+        base = speed / wheelbase
+        expected_no_bounce = [f for k in range(100) if 0.5 <= (f := base * (k + 0.5)) <= 20.0]
+        expected_no_pitch = [f for k in range(1, 100) if 0.5 <= (f := base * k) <= 20.0]
+        np.testing.assert_allclose(no_bounce, expected_no_bounce, atol=5e-4 + 1e-9)
+        np.testing.assert_allclose(no_pitch, expected_no_pitch, atol=5e-4 + 1e-9)
+    rows = re.findall(r"^\s+([0-9.]+)((?:\s+[0-9.]+ / [0-9.]+){3})$", out, flags=re.MULTILINE)
+    assert [float(f) for f, _ in rows] == [1.0, 2.0, 5.0, 10.0, 15.0, 20.0], out
+    for f, cells in rows:
+        gains = re.findall(r"([0-9.]+) / ([0-9.]+)", cells)
+        for speed, (bounce, pitch) in zip((10.0, 20.0, 30.0), gains, strict=True):
+            phase = math.pi * wheelbase * float(f) / speed
+            assert abs(float(bounce) - abs(math.cos(phase))) <= 5e-4 + 1e-9
+            assert abs(float(pitch) - abs(math.sin(phase))) <= 5e-4 + 1e-9
+
+
+@pytest.mark.parametrize("out_name", [None, "figure.png"])
+def test_the_figure_example_writes_a_png(tmp_path: Path, out_name: str | None) -> None:
+    """04_lecture_figure_by_hand.py: a PNG (signature and IHDR per the PNG specification, W3C
+    PNG 2nd ed. §5.2 and §11.2.2) of at least 600 × 350 pixels, at --out or by default in the
+    current directory; the printed peaks are those of Wong's single-dof transmissibility
+    √[(1 + (2ζr)²)/((1 − r²)² + (2ζr)²)], at r = √(√(1 + 8ζ²) − 1)/(2ζ)."""
+    args = [] if out_name is None else ["--out", out_name]
+    out = _run("04_lecture_figure_by_hand.py", *args, cwd=tmp_path)
+    path = Path(_printed_path(out))
+    assert path == tmp_path / (out_name or "wong_fig_7_8.png")
+    data = path.read_bytes()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n"
+    length, kind, width, height = struct.unpack(">I4sII", data[8:24])
+    assert (length, kind) == (13, b"IHDR")
+    assert width >= 600 and height >= 350
+    peaks = re.findall(rf"ζ =\s*{NUMBER}: peak \|X/Y\| = {NUMBER} at r = {NUMBER}", out)
+    assert [float(z) for z, _, _ in peaks] == [0.1, 0.25, 0.5, 1.0]
+    for zeta_text, value, ratio in peaks:
+        zeta = float(zeta_text)
+        r = math.sqrt(math.sqrt(1.0 + 8.0 * zeta**2) - 1.0) / (2.0 * zeta)
+        t = math.sqrt((1 + (2 * zeta * r) ** 2) / ((1 - r**2) ** 2 + (2 * zeta * r) ** 2))
+        assert abs(float(ratio) - r) <= 2e-3 and abs(float(value) - t) <= 2e-3

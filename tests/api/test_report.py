@@ -10,13 +10,16 @@ import pytest
 from olley.api import report as r
 from olley.api.config import Settings
 from olley.api.main import create_app
+from olley_shared.schemas.full_car import LECTURE_FULL_CAR
 from olley_shared.schemas.half_car import LECTURE_HALF_CAR, HalfCarEquivalentsResponse
 from olley_shared.schemas.quarter_car import QuarterCarModesResponse
 from olley_shared.schemas.report import (
+    HALF_CAR_SECTIONS,
     REPORT_SECTIONS,
     SECTION_FIELDS,
     SECTION_INPUTS,
     HalfCarReportRequest,
+    ReportFullCar,
 )
 
 from tests.api.conftest import TestClient, post_ok, strict_json
@@ -42,6 +45,13 @@ BODY: dict[str, Any] = {
         "radial_runout_m": 0.0004,
         "radial_runout_kind": "loaded",
         "tire_rate_n_per_m": 220_000.0,
+    },
+    "full_car": {
+        "vehicle": LECTURE_FULL_CAR,
+        "tracks": "both",
+        "right_road": {"kind": "bump", "height_m": 0.04, "length_m": 0.4, "start_m": 3.0},
+        "coherence": "independent",  # (the isotropic model takes ISO 8608 roads only)
+        "seat_y_m": 0.35,
     },
     "f_min_hz": 0.2,
     "f_max_hz": 25.0,
@@ -110,6 +120,17 @@ def test_every_section_is_its_single_endpoints_answer(
         client, "/half-car/random-response", r.random_request(body, ride_limit=True)
     )
     assert report["ride_limiting_speed"] == ride_limit["ride_limiting_speed"]
+    assert report["full_car_modes"] == post_ok(client, "/api/v1/full-car/modes", LECTURE_FULL_CAR)
+    for inputs in ("in_phase", "anti_phase"):
+        assert report[f"full_car_{inputs}"] == _single(
+            client, "/full-car/frequency-response", r.full_car_frequency_request(body, inputs)
+        )
+    assert report["full_car_random_response"] == _single(
+        client, "/full-car/random-response", r.full_car_random_request(body)
+    )
+    assert report["full_car_simulation"] == _single(
+        client, "/full-car/simulate", r.full_car_simulation_request(body)
+    )
 
 
 def test_the_builders_ask_what_the_report_says(report: dict[str, Any]) -> None:
@@ -126,6 +147,26 @@ def test_the_builders_ask_what_the_report_says(report: dict[str, Any]) -> None:
     assert speeds == {front[0]["natural_frequency_hz"], front[1]["natural_frequency_hz"]}
     assert report["simulation"]["time_s"][-1] == pytest.approx(2.5)
     assert report["pitch_bounce"]["olley"][3]["passed"] is not None  # roll frequency given
+    anti = report["full_car_anti_phase"]
+    assert (
+        anti["inputs"] == "anti_phase"
+        and anti["frequency_hz"] == report["wheelbase_filter"]["frequency_hz"]
+    )
+    assert max(anti["bounce_transmissibility"]) < 1e-9 < max(anti["roll_rad_per_m"])
+    assert report["full_car_simulation"]["time_s"][-1] == pytest.approx(2.5)
+    assert max(report["full_car_simulation"]["roll_rad"]) > 0.0  # a bump under the right only
+
+
+def test_the_full_cars_sections_need_the_full_car(client: TestClient) -> None:
+    # Without full_car the default is the half car's sections; a full-car section asked for
+    # without it is a 422 that says so.
+    half = {k: v for k, v in BODY.items() if k != "full_car"}
+    answer = post_ok(client, REPORT, {**half, "sections": ["equivalents"]})
+    assert answer["full_car_modes"] is None
+    assert HalfCarReportRequest.model_validate(half).sections == list(HALF_CAR_SECTIONS)
+    response = client.post(REPORT, json={**half, "sections": ["full_car_modes"]})
+    assert response.status_code == 422
+    assert 'the "full_car_modes" section needs full_car' in strict_json(response.content)["message"]
 
 
 def test_sections_pick_the_parts(client: TestClient) -> None:
@@ -202,6 +243,11 @@ PERTURBED: dict[str, Any] = {
     "limits_exposure_time_h": 2.0,
     "study": {"parameter": "spring_rate_n_per_m", "axle": "front", "points": 120},
     "tire": {**BODY["tire"], "rolling_radius_m": 0.3},
+    "full_car.vehicle": {**LECTURE_FULL_CAR, "roll_radius_of_gyration_m": 0.6},
+    "full_car.tracks": "left",
+    "full_car.right_road": None,
+    "full_car.coherence": "identical",
+    "full_car.seat_y_m": -0.2,
     "f_min_hz": 0.3,
     "f_max_hz": 20.0,
     "points": 120,
@@ -210,9 +256,22 @@ PERTURBED: dict[str, Any] = {
 
 
 def test_section_inputs_cover_every_request_field() -> None:
-    fields = set(HalfCarReportRequest.model_fields) - {"sections"}
+    fields = set(HalfCarReportRequest.model_fields) - {"sections", "full_car"}
+    fields |= {f"full_car.{name}" for name in ReportFullCar.model_fields}
     assert set(PERTURBED) == fields
     assert set().union(*SECTION_INPUTS.values()) == fields
+
+
+def _perturbed(field: str) -> dict[str, Any]:
+    """BODY with one field, or one field of full_car, changed (right_road goes with tracks
+    "both": a change of tracks drops it)."""
+    _, _, sub = field.partition(".")
+    if not sub:
+        return {**BODY, field: PERTURBED[field]}
+    full = {**BODY["full_car"], sub: PERTURBED[field]}
+    if sub == "tracks":
+        full["right_road"] = None
+    return {**BODY, "full_car": full}
 
 
 @pytest.mark.parametrize("field", sorted(PERTURBED))
@@ -222,7 +281,8 @@ def test_a_section_depends_only_on_its_inputs(
     # Change one request field: every section that does not list it in SECTION_INPUTS keeps
     # exactly its answer (so a client may keep it), and some section that lists it changes
     # (so the change was a real one).
-    changed = post_ok(client, REPORT, {**BODY, field: PERTURBED[field]})
+    changed = post_ok(client, REPORT, _perturbed(field))
+    assert changed["refused"] == []
     moved = set()
     for section, inputs in SECTION_INPUTS.items():
         same = all(changed[f] == report[f] for f in SECTION_FIELDS[section])

@@ -10,9 +10,14 @@ with the API's message; the other sections are answered.
 from __future__ import annotations
 
 from collections.abc import Callable
-from typing import Any, Literal
+from typing import Any, Literal, get_args
 
 from olley_shared.schemas.comfort import Iso2631BoundariesRequest, JanewayRequest
+from olley_shared.schemas.full_car import (
+    FullCarFrequencyRequest,
+    FullCarRandomRequest,
+    FullCarSimulationRequest,
+)
 from olley_shared.schemas.half_car import (
     HalfCarEquivalentsResponse,
     HalfCarFrequencyRequest,
@@ -32,15 +37,20 @@ from olley_shared.schemas.report import (
     UNDAMPED_STUDY_DAMPINGS_N_S_PER_M,
     HalfCarReport,
     HalfCarReportRequest,
+    ReportFullCar,
     ReportSection,
     SectionRefusal,
 )
 from olley_shared.schemas.tire import TireNonuniformityRequest
 from olley_shared.schemas.wheelbase import WheelbaseFilterRequest
+from olley_shared.vocabulary import FullCarInputs
 from pydantic import ValidationError
 
 from olley.api import answers
+from olley.api import full_car as full_answers
 from olley.api.errors import InputError
+
+FULL_CAR_INPUTS: tuple[FullCarInputs, ...] = get_args(FullCarInputs)
 
 Axle = Literal["front", "rear"]
 
@@ -184,6 +194,60 @@ def tire_request(
     )
 
 
+def _full_car(body: HalfCarReportRequest) -> ReportFullCar:
+    if body.full_car is None:  # the request refuses the full car's sections without it
+        raise ValueError("the full car's sections need full_car")
+    return body.full_car
+
+
+def full_car_frequency_request(
+    body: HalfCarReportRequest, inputs: FullCarInputs
+) -> FullCarFrequencyRequest:
+    """The ``/full-car/frequency-response`` for ``inputs`` at the speed and seat, on the
+    report's grid."""
+    full = _full_car(body)
+    return FullCarFrequencyRequest(
+        vehicle=full.vehicle,
+        speed_m_s=body.speed_m_s,
+        inputs=inputs,
+        seat_x_m=body.seat_position_m,
+        seat_y_m=full.seat_y_m,
+        **_grid(body),
+    )
+
+
+def full_car_random_request(body: HalfCarReportRequest) -> FullCarRandomRequest:
+    """The ``/full-car/random-response`` on the report's PSD with the full car's coherence."""
+    full = _full_car(body)
+    return FullCarRandomRequest(
+        vehicle=full.vehicle,
+        road=body.psd,
+        speed_m_s=body.speed_m_s,
+        coherence=full.coherence,
+        seat_x_m=body.seat_position_m,
+        seat_y_m=full.seat_y_m,
+        n_min_cycles_per_m=body.random.n_min_cycles_per_m,
+        n_max_cycles_per_m=body.random.n_max_cycles_per_m,
+    )
+
+
+def full_car_simulation_request(body: HalfCarReportRequest) -> FullCarSimulationRequest:
+    """The ``/full-car/simulate`` over the report's road under the full car's tracks."""
+    full = _full_car(body)
+    if body.road is None:  # the request refuses the section without a road
+        raise ValueError('the "full_car_simulation" section needs road')
+    return FullCarSimulationRequest(
+        vehicle=full.vehicle,
+        road=body.road,
+        tracks=full.tracks,
+        right_road=full.right_road,
+        speed_m_s=body.speed_m_s,
+        time_step_s=body.simulation.time_step_s,
+        duration_s=body.simulation.duration_s,
+        start_distance_m=body.simulation.start_distance_m,
+    )
+
+
 def _refusal(section: ReportSection, error: Exception) -> SectionRefusal:
     if isinstance(error, InputError):
         return SectionRefusal(section=section, loc=list(error.loc), message=error.message)
@@ -290,6 +354,31 @@ def report_answer(body: HalfCarReportRequest) -> HalfCarReport:
             "ride_limiting_speed": answers.ride_limiting_speed_answer(
                 random_request(body, ride_limit=True)
             )
+        },
+    )
+    section(
+        "full_car_modes",
+        lambda: {"full_car_modes": full_answers.modes_answer(_full_car(body).vehicle)},
+    )
+    section(
+        "full_car_response",
+        lambda: {
+            f"full_car_{inputs}": full_answers.frequency_answer(
+                full_car_frequency_request(body, inputs)
+            )
+            for inputs in FULL_CAR_INPUTS
+        },
+    )
+    section(
+        "full_car_random_response",
+        lambda: {
+            "full_car_random_response": full_answers.random_answer(full_car_random_request(body))
+        },
+    )
+    section(
+        "full_car_simulation",
+        lambda: {
+            "full_car_simulation": full_answers.simulation_answer(full_car_simulation_request(body))
         },
     )
     return HalfCarReport.model_construct(**out, refused=refused)

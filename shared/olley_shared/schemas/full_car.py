@@ -341,19 +341,25 @@ class FullCarSimulationRequest(SimulationRun):
 
     @model_validator(mode="after")
     def _right_road(self) -> Self:
-        if self.right_road is None:
-            return self
-        if self.tracks != "both":
-            raise ValueError(
-                f'right_road goes with tracks "both" (road left, right_road right), got '
-                f'tracks "{self.tracks}"'
-            )
-        for name, road in (("road", self.road), ("right_road", self.right_road)):
-            if road.kind in ("samples", "random"):
-                raise ValueError(
-                    f'with a right_road both roads must be analytic: {name} is "{road.kind}"'
-                )
+        check_track_roads(self.tracks, self.road, self.right_road)
         return self
+
+
+def check_track_roads(tracks: Tracks, road: RoadInput | None, right_road: RoadInput | None) -> None:
+    """Refuse a right road with one-sided tracks, or beside a sampled or random road (a
+    ValueError that says why): a road per track is two analytic roads under both tracks."""
+    if right_road is None:
+        return
+    if tracks != "both":
+        raise ValueError(
+            f'right_road goes with tracks "both" (road left, right_road right), got '
+            f'tracks "{tracks}"'
+        )
+    for name, one in (("road", road), ("right_road", right_road)):
+        if one is not None and one.kind in ("samples", "random"):
+            raise ValueError(
+                f'with a right_road both roads must be analytic: {name} is "{one.kind}"'
+            )
 
 
 def _signal_lists() -> dict[str, Any]:

@@ -7,12 +7,20 @@ car from ``/half-car/equivalents``); ``sections`` picks the parts.
 
 from __future__ import annotations
 
-from typing import Final, Literal, Self, get_args
+from typing import Any, Final, Literal, Self, get_args
 
 from pydantic import ConfigDict, Field, field_validator, model_validator
 
 from olley_shared.schemas.comfort import Iso2631BoundariesResponse, JanewayResponse
 from olley_shared.schemas.common import ApiModel, FrequencyGrid, quantity
+from olley_shared.schemas.full_car import (
+    FullCarFrequencyResponse,
+    FullCarModesResponse,
+    FullCarRandomResponse,
+    FullCarSimulationResponse,
+    FullCarVehicle,
+    check_track_roads,
+)
 from olley_shared.schemas.half_car import (
     LECTURE_HALF_CAR,
     HalfCarEquivalentsResponse,
@@ -36,7 +44,12 @@ from olley_shared.schemas.random_response import (
 from olley_shared.schemas.road import Iso8608Model, PsdModel
 from olley_shared.schemas.tire import TireNonuniformityResponse, TireParameters
 from olley_shared.schemas.wheelbase import WheelbaseFilterResponse
-from olley_shared.vocabulary import MAX_SIMULATION_SAMPLES, QuarterCarParameter
+from olley_shared.vocabulary import (
+    MAX_SIMULATION_SAMPLES,
+    QuarterCarParameter,
+    TrackCoherence,
+    Tracks,
+)
 
 ReportSection = Literal[
     "equivalents",
@@ -51,9 +64,21 @@ ReportSection = Literal[
     "limits",
     "tires",
     "ride_limit",
+    "full_car_modes",
+    "full_car_response",
+    "full_car_random_response",
+    "full_car_simulation",
 ]
 """A part of a report (see :class:`HalfCarReport` for what each holds)."""
 REPORT_SECTIONS: Final[tuple[ReportSection, ...]] = get_args(ReportSection)
+FULL_CAR_SECTIONS: Final[tuple[ReportSection, ...]] = tuple(
+    s for s in REPORT_SECTIONS if s.startswith("full_car_")
+)
+"""The sections of the full car (issue 13): they need the request's ``full_car``."""
+HALF_CAR_SECTIONS: Final[tuple[ReportSection, ...]] = tuple(
+    s for s in REPORT_SECTIONS if s not in FULL_CAR_SECTIONS
+)
+"""The sections of the half car: a report's default without ``full_car``."""
 
 _GRID: Final = ("f_min_hz", "f_max_hz", "points", "spacing")
 SECTION_INPUTS: Final[dict[ReportSection, tuple[str, ...]]] = {
@@ -69,10 +94,53 @@ SECTION_INPUTS: Final[dict[ReportSection, tuple[str, ...]]] = {
     "limits": ("limits_exposure_time_h",),
     "tires": ("vehicle", "tire", "speed_m_s"),
     "ride_limit": ("vehicle", "psd", "random"),
+    "full_car_modes": ("full_car.vehicle",),
+    "full_car_response": (
+        "full_car.vehicle",
+        "full_car.seat_y_m",
+        "speed_m_s",
+        "seat_position_m",
+        *_GRID,
+    ),
+    "full_car_random_response": (
+        "full_car.vehicle",
+        "full_car.coherence",
+        "full_car.seat_y_m",
+        "psd",
+        "speed_m_s",
+        "seat_position_m",
+        "random",
+    ),
+    "full_car_simulation": (
+        "full_car.vehicle",
+        "full_car.tracks",
+        "full_car.right_road",
+        "road",
+        "speed_m_s",
+        "simulation",
+    ),
 }
-"""The fields of :class:`HalfCarReportRequest` that each section's answer depends on: a client
-that changed none of them keeps the section it has, and asks only for the others (the
-ride-limiting speed is searched over speeds, so it does not depend on ``speed_m_s``)."""
+"""The fields of :class:`HalfCarReportRequest` that each section's answer depends on (a dotted
+name is a field of a field): a client that changed none of them keeps the section it has, and
+asks only for the others (the ride-limiting speed is searched over speeds, so it does not depend
+on ``speed_m_s``)."""
+
+
+def section_include(section: ReportSection) -> dict[str, Any]:
+    """The request fields that ``section`` depends on, as pydantic's ``include`` of
+    ``model_dump`` (a dotted name of :data:`SECTION_INPUTS` becomes a nested set)."""
+    include: dict[str, Any] = {}
+    for name in SECTION_INPUTS[section]:
+        top, _, sub = name.partition(".")
+        if sub:
+            nested = include.setdefault(top, set())
+            if isinstance(nested, set):
+                nested.add(sub)
+        else:
+            include[top] = True
+    return include
+
+
 SECTION_FIELDS: Final[dict[ReportSection, tuple[str, ...]]] = {
     "equivalents": ("equivalents",),
     "quarter_cars": (
@@ -91,6 +159,10 @@ SECTION_FIELDS: Final[dict[ReportSection, tuple[str, ...]]] = {
     "limits": ("janeway", "iso2631"),
     "tires": ("front_tire", "rear_tire"),
     "ride_limit": ("ride_limiting_speed",),
+    "full_car_modes": ("full_car_modes",),
+    "full_car_response": ("full_car_in_phase", "full_car_anti_phase"),
+    "full_car_random_response": ("full_car_random_response",),
+    "full_car_simulation": ("full_car_simulation",),
 }
 """The fields of :class:`HalfCarReport` that each section fills."""
 
@@ -154,8 +226,41 @@ class ReportRandom(RandomBand):
     include_psd: bool = Field(default=True, description="Also return the PSD curves.")
 
 
-def _all_sections() -> list[ReportSection]:
-    return list(REPORT_SECTIONS)
+class ReportFullCar(ApiModel):
+    """The full car of a report (issue 13): its own vehicle, and what only it has (the tracks a
+    road is under, the coherence of two random tracks, a seat off the centre line)."""
+
+    vehicle: FullCarVehicle = Field(
+        description="The full car, per wheel. The half-car sections are those of the report's "
+        "`vehicle`: give there the full car's half car (/full-car/equivalents) for the two to "
+        "agree."
+    )
+    tracks: Tracks = Field(
+        default="both",
+        description='The wheels the report\'s road is under in "full_car_simulation": "both", '
+        '"left" or "right" (the other track flat).',
+    )
+    right_road: RoadInput | None = Field(
+        default=None,
+        description="A road of its own under the right wheels (the report's road is then under "
+        'the left ones; both analytic, tracks "both").',
+    )
+    coherence: TrackCoherence = Field(
+        default="isotropic",
+        description='The two random tracks of "full_car_random_response": "identical", '
+        '"independent", or "isotropic" (Dodds & Robson 1973; ISO 8608 roads only).',
+    )
+    seat_y_m: float = quantity(
+        "Seat position from the CG, positive to the left (the report's seat_position_m is x)",
+        "m",
+        default=0.0,
+        ge=-10.0,
+        le=10.0,
+    )
+
+
+def _half_car_sections() -> list[ReportSection]:
+    return list(HALF_CAR_SECTIONS)
 
 
 class HalfCarReportRequest(FrequencyGrid):
@@ -227,10 +332,16 @@ class HalfCarReportRequest(FrequencyGrid):
     tire: TireParameters | None = Field(
         default=None, description='One wheel\'s non-uniformities; needed by "tires".'
     )
+    full_car: ReportFullCar | None = Field(
+        default=None,
+        description='The full car, for the "full_car_..." sections (then the default sections '
+        "are all of them).",
+    )
     sections: list[ReportSection] = Field(
-        default_factory=_all_sections,
+        default_factory=_half_car_sections,
         min_length=1,
-        description="The parts to compute [-]; default all of them. "
+        description="The parts to compute [-]; default all of them (the full car's only with "
+        "full_car). "
         + ", ".join(f'"{s}"' for s in REPORT_SECTIONS)
         + '. "ride_limit" (a search of the speed at which the absorbed power reaches 6 W) '
         "takes the longest.",
@@ -245,8 +356,18 @@ class HalfCarReportRequest(FrequencyGrid):
 
     @model_validator(mode="after")
     def _inputs_for_sections(self) -> Self:
+        if self.full_car is not None and "sections" not in self.model_fields_set:
+            self.__dict__["sections"] = list(REPORT_SECTIONS)
+        needs_full = [s for s in self.sections if s in FULL_CAR_SECTIONS]
+        if needs_full and self.full_car is None:
+            raise ValueError(
+                f'the "{needs_full[0]}" section needs full_car; give it, or leave the section out'
+            )
+        if "full_car_simulation" in self.sections and self.full_car is not None:
+            check_track_roads(self.full_car.tracks, self.road, self.full_car.right_road)
         for section, given, name in (
             ("simulation", self.road, "road"),
+            ("full_car_simulation", self.road, "road"),
             ("parameter_study", self.study, "study"),
             ("tires", self.tire, "tire"),
         ):
@@ -337,6 +458,27 @@ class HalfCarReport(ApiModel):
         default=None,
         description='"ride_limit": the ride_limiting_speed of /half-car/random-response on the '
         "report's psd.",
+    )
+    full_car_modes: FullCarModesResponse | None = Field(
+        default=None, description='"full_car_modes": /full-car/modes of full_car.vehicle.'
+    )
+    full_car_in_phase: FullCarFrequencyResponse | None = Field(
+        default=None,
+        description='"full_car_response": /full-car/frequency-response with inputs "in_phase" at '
+        "the speed and seat (seat_position_m, full_car.seat_y_m), on the report's grid.",
+    )
+    full_car_anti_phase: FullCarFrequencyResponse | None = Field(
+        default=None, description='"full_car_response": the same with inputs "anti_phase".'
+    )
+    full_car_random_response: FullCarRandomResponse | None = Field(
+        default=None,
+        description='"full_car_random_response": /full-car/random-response on the report\'s psd, '
+        "with full_car.coherence.",
+    )
+    full_car_simulation: FullCarSimulationResponse | None = Field(
+        default=None,
+        description='"full_car_simulation": /full-car/simulate over the report\'s road under '
+        "full_car.tracks (and full_car.right_road).",
     )
     refused: list[SectionRefusal] = Field(
         default_factory=list,

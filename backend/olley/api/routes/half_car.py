@@ -290,13 +290,16 @@ def report(
     wheelbase-filter and half-car curves; the simulation over ``road``; the parameter study;
     the random response on ``psd`` with its third-octave band r.m.s.; the Janeway and ISO 2631
     limits at the third-octave centres; the tire table of each axle; the ride-limiting speed.
+    With ``full_car``, also the full car's modes (roll frequency, roll-stiffness split, Olley's
+    rule 4 computed), its in-phase and anti-phase responses, its random response on two tracks
+    and its simulation over the road under the tracks it names.
 
     Each section is exactly the answer of its single endpoint for the same input (the field
     descriptions say which), computed in one process. A section this input does not allow (the
     random response of an undamped car, say) is listed in ``refused`` with the API's message,
     and the others are answered. ``ride_limit`` (a search over speeds) takes the longest: the
     dashboard asks for it in a second request once the sliders rest."""
-    if "simulation" in body.sections:
+    if "simulation" in body.sections or "full_car_simulation" in body.sections:
         check_samples(
             settings,
             body.simulation.duration_s,

@@ -99,6 +99,8 @@ def full_car_tracks(
         front_track_m=setup.full.front_track_m,
         rear_track_m=setup.full.rear_track_m,
         tracks=str(_field(sim, "tracks")),
+        front_left_lift_off=np.asarray(_field(sim, "front_left_lift_off"), dtype=bool),
+        rear_left_lift_off=np.asarray(_field(sim, "rear_left_lift_off"), dtype=bool),
     )
     return track, full
 
@@ -225,8 +227,9 @@ class Animation:
             self._scene.set_road(d, z, self.motion_scale, tracks)
             self._road = key
 
-    def _pose(self, track: Track, t_s: float, lift_off: tuple[bool, bool]) -> None:
-        """Pose the car at time ``t_s`` of ``track``, the tires red as ``lift_off`` says."""
+    def _pose(self, track: Track, t_s: float, lift_off: tuple[bool, ...]) -> None:
+        """Pose the car at time ``t_s`` of ``track``, the tires red as ``lift_off`` says (front,
+        rear, and with the full car its front and rear left tires)."""
         sample = geo.sample_track(track.track, t_s)
         sample = dataclasses.replace(sample, front_lift_off=lift_off[0], rear_lift_off=lift_off[1])
         full = track.full
@@ -241,13 +244,14 @@ class Animation:
                 full.front_track_m,
                 full.rear_track_m,
                 self.motion_scale,
+                (lift_off[2], lift_off[3]) if len(lift_off) == 4 else (False, False),
             )
         )
 
     def _run(self) -> None:
         last = time.perf_counter()
         next_frame = last
-        lift_until = [0.0, 0.0]
+        lift_until = [0.0, 0.0, 0.0, 0.0]
         while self._alive:
             period = 1.0 / FRAME_RATE_HZ[self.render_mode]
             now = time.perf_counter()
@@ -261,14 +265,18 @@ class Animation:
                 if self._time_s > track.track.duration_s + LOOP_PAUSE_S:
                     self._time_s = 0.0
                     t_prev = 0.0
-                # Red tires: every lift-off since the last frame, held long enough to be seen.
-                front, rear = geo.lift_off_between(track.track, t_prev, self._time_s)
-                if front:
-                    lift_until[0] = now + LIFT_OFF_HOLD_S
-                if rear:
-                    lift_until[1] = now + LIFT_OFF_HOLD_S
+                # Red tires: every lift-off since the last frame, held long enough to be seen
+                # (the near front and rear tires, then the full car's far ones).
+                flags: tuple[bool, ...] = geo.lift_off_between(track.track, t_prev, self._time_s)
+                if track.full is not None:
+                    flags += track.full.far_lift_off_between(
+                        track.track.time_s, t_prev, self._time_s
+                    )
+                for i, flag in enumerate(flags):
+                    if flag:
+                        lift_until[i] = now + LIFT_OFF_HOLD_S
                 if now >= self._hold_until:  # else a change computes: keep the page free
-                    lift = (now < lift_until[0], now < lift_until[1])
+                    lift = tuple(now < until for until in lift_until)
                     try:
                         with self._lock, self._client.atomic():
                             self._pose(track, self._time_s, lift)

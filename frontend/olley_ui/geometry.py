@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -505,17 +506,28 @@ def sample_track(track: SimulationTrack, t_s: float) -> CarSample:
     )
 
 
-def lift_off_between(track: SimulationTrack, t0_s: float, t1_s: float) -> tuple[bool, bool]:
-    """Whether the front / rear tire left the ground at any sample in [t0, t1].
+def flags_between(
+    time_s: FloatArray, flags: Sequence[NDArray[np.bool_]], t0_s: float, t1_s: float
+) -> tuple[bool, ...]:
+    """Whether each of ``flags`` (one per tire, on the samples ``time_s``) is set at any sample
+    in [t0, t1].
 
     A lift-off lasts a few milliseconds; an animation frame every 40-80 ms would miss it if it
     only looked at the sample under the frame, so the frame shows every flag since the last.
     """
     lo, hi = min(t0_s, t1_s), max(t0_s, t1_s)
-    i0 = int(np.searchsorted(track.time_s, lo, side="right")) - 1
-    i1 = int(np.searchsorted(track.time_s, hi, side="right"))
-    i0 = max(i0, 0)
-    return bool(np.any(track.front_lift_off[i0:i1])), bool(np.any(track.rear_lift_off[i0:i1]))
+    i0 = max(int(np.searchsorted(time_s, lo, side="right")) - 1, 0)
+    i1 = int(np.searchsorted(time_s, hi, side="right"))
+    return tuple(bool(np.any(f[i0:i1])) for f in flags)
+
+
+def lift_off_between(track: SimulationTrack, t0_s: float, t1_s: float) -> tuple[bool, bool]:
+    """Whether the front / rear tire left the ground at any sample in [t0, t1] (see
+    :func:`flags_between`)."""
+    front, rear = flags_between(
+        track.time_s, (track.front_lift_off, track.rear_lift_off), t0_s, t1_s
+    )
+    return front, rear
 
 
 def road_profile(track: SimulationTrack, wheelbase_m: float) -> tuple[FloatArray, FloatArray]:
@@ -771,6 +783,25 @@ class FullCarTrack:
     rear_track_m: float
     tracks: str = "both"
     """Which wheels the road is under: "both", "left" or "right"."""
+    front_left_lift_off: NDArray[np.bool_] | None = None
+    rear_left_lift_off: NDArray[np.bool_] | None = None
+    """Whether the left (far) tires left the ground at each sample (None: never)."""
+
+    def far_lift_off_between(
+        self, time_s: FloatArray, t0_s: float, t1_s: float
+    ) -> tuple[bool, bool]:
+        """Whether the front / rear left tire left the ground at any sample in [t0, t1]."""
+        none = np.zeros(len(time_s), dtype=bool)
+        front, rear = flags_between(
+            time_s,
+            (
+                none if self.front_left_lift_off is None else self.front_left_lift_off,
+                none if self.rear_left_lift_off is None else self.rear_left_lift_off,
+            ),
+            t0_s,
+            t1_s,
+        )
+        return front, rear
 
 
 @dataclass(frozen=True)
@@ -800,6 +831,8 @@ class FullCarTransforms:
     car: CarTransforms
     front_left_wheel: Pose
     rear_left_wheel: Pose
+    front_left_lift_off: bool = False
+    rear_left_lift_off: bool = False
 
 
 def full_car_transforms(
@@ -809,8 +842,10 @@ def full_car_transforms(
     front_track_m: float,
     rear_track_m: float,
     motion_scale: float = 1.0,
+    full_lift_off: tuple[bool, bool] = (False, False),
 ) -> FullCarTransforms:
-    """Map one state of the full car's simulation onto the scene's poses.
+    """Map one state of the full car's simulation onto the scene's poses (``full_lift_off``:
+    whether the front and rear left tires are drawn lifted off).
 
     ``sample`` holds the right (near) wheels as its front and rear wheels. The body sits as in
     :func:`car_transforms` and rolls by s·φ about its x axis after its pitch; each wheel centre is
@@ -853,4 +888,10 @@ def full_car_transforms(
         rw.wxyz,
     )
     car = dataclasses.replace(t, body=body, front_wheel=front_right, rear_wheel=rear_right)
-    return FullCarTransforms(car=car, front_left_wheel=front_left, rear_left_wheel=rear_left)
+    return FullCarTransforms(
+        car=car,
+        front_left_wheel=front_left,
+        rear_left_wheel=rear_left,
+        front_left_lift_off=full_lift_off[0],
+        rear_left_lift_off=full_lift_off[1],
+    )

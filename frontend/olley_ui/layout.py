@@ -65,6 +65,7 @@ TIRE_SOURCE_LABELS: Final[dict[str, str]] = {
 CHOICE_LABELS: Final[dict[str, dict[str, str]]] = {
     "model": {str(k): v for k, v in st.MODEL_LABELS.items()},
     "full.tracks": {str(k): v for k, v in st.TRACK_LABELS.items()},
+    "full.coherence": {str(k): v for k, v in st.COHERENCE_LABELS.items()},
     "road_kind": {str(k): v for k, v in st.ROAD_LABELS.items()},
     "psd_kind": PSD_LABELS,
     "iso8608.road_class": CLASS_LABELS,
@@ -82,6 +83,13 @@ PLOT_HEIGHT_PX = 320
 STUDY_HINT_HTML = (
     f'<div style="{ro.FONT}font-size:12px;color:#6b7280">Pick a parameter to '
     "draw the lecture's family of curves.</div>"
+)
+
+
+FULL_CAR_HINT_HTML = (
+    f'<div style="{ro.FONT}font-size:12px;color:#6b7280">Choose the full car (Vehicle tab, '
+    "Model) to see its roll: the in-phase and anti-phase responses, and the figures of each "
+    "corner on two random tracks.</div>"
 )
 
 
@@ -128,6 +136,8 @@ class Gui:
     """The full car's sliders (shown with the full car only)."""
     full_note_html: Any = None
     """Says, with the full car, where the roll frequency comes from."""
+    full_random_html: Any = None
+    """The Full car tab's figures per corner on two random tracks (or a hint: choose it)."""
 
 
 def _chart_specs() -> dict[str, tuple[str, PlotSpec, int]]:
@@ -232,6 +242,34 @@ def _chart_specs() -> dict[str, tuple[str, PlotSpec, int]]:
                 markers=(exc,),
             ),
             h + 40,
+        ),
+        "full_seat": (
+            "Full car",
+            PlotSpec(
+                "Driver's seat acceleration per metre of road (full car)",
+                "(m/s²)/m",
+                curves=(
+                    Curve("in-phase roads: bounce and pitch", BOUNCE_ONLY_COLOR),
+                    Curve("anti-phase roads: roll", PITCH_ONLY_COLOR),
+                ),
+                markers=(exc,),
+            ),
+            h - 40,
+        ),
+        "full_load": (
+            "Full car",
+            PlotSpec(
+                "Dynamic tire load of one wheel per metre of road (full car)",
+                "load per road [kN/m]",
+                curves=(
+                    Curve("front, in-phase", FRONT_COLOR),
+                    Curve("front, anti-phase", FRONT_COLOR, dash=(5, 3)),
+                    Curve("rear, in-phase", REAR_COLOR),
+                    Curve("rear, anti-phase", REAR_COLOR, dash=(5, 3)),
+                ),
+                markers=(exc,),
+            ),
+            h - 40,
         ),
         "time": (
             "Time",
@@ -366,6 +404,13 @@ def make_gui(
                 "Gd(n0 = 0.1 cycle/m) = 16·4^k × 10⁻⁶ m³ for A..H (k = 0..7), w = 2.",
             )
             class_html = gui.add_html("")
+            choice(
+                "full.coherence",
+                "Left / right",
+                "Full car: how its two random tracks relate (its random response): the same "
+                "road, unrelated roads of the same PSD, or the two tracks of an isotropic "
+                "surface (Dodds & Robson 1973: ISO 8608 classes only).",
+            )
             slider("power_law.g_m3")
             slider("power_law.p1")
             random_button = gui.add_button("Drive on this random road", icon=viser.Icon.ROAD)
@@ -432,6 +477,7 @@ def make_gui(
         "Wheelbase": viser.Icon.ARROWS_HORIZONTAL,
         "Road & comfort": viser.Icon.ARMCHAIR_2,
         "Study": viser.Icon.CHART_LINE,
+        "Full car": viser.Icon.CAR_CRASH,
         "Time": viser.Icon.WAVE_SINE,
         "Explore": viser.Icon.CHART_DOTS,
     }
@@ -462,6 +508,8 @@ def make_gui(
                 extras["study"] = gui.add_html(STUDY_HINT_HTML)
             elif tab == "Time":
                 extras["time"] = gui.add_html("")
+            elif tab == "Full car":
+                extras["full_random"] = gui.add_html(FULL_CAR_HINT_HTML)
 
     handles = Gui(
         status_html=status_html,
@@ -489,6 +537,7 @@ def make_gui(
         explore=extras["explore"],
         full_folder=full_folder,
         full_note_html=full_note_html,
+        full_random_html=extras["full_random"],
     )
     show_road_widgets(handles, setup)
     return handles
@@ -512,6 +561,7 @@ def show_road_widgets(gui: Gui, setup: st.Setup) -> None:
     full = setup.model == "full"
     gui.sliders["roll_frequency_hz"].visible = not full
     gui.choices["full.tracks"].visible = full and setup.road_kind != "random"
+    gui.choices["full.coherence"].visible = full
     if gui.full_folder is not None:
         gui.full_folder.visible = full
         gui.full_note_html.visible = full

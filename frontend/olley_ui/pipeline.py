@@ -7,7 +7,8 @@ spring for everything that depends on the vehicle), then merges them into what i
 (``SECTION_FIELDS``). The slow and the large parts (the ride-limiting speed, a search over
 speeds; the parameter study) are a second report, asked for once the sliders rest
 (:meth:`Pipeline.later`). So a change makes at most two requests, and none when it moves nothing
-the API computes.
+the API computes. With the full car the same report carries its sections too (its modes, curves,
+random response and simulation), so the full car keeps to the same two requests.
 
 Every section of an :class:`Answer` belongs to the same setup: a report is one request, and the
 merged sections did not depend on what changed.
@@ -15,39 +16,25 @@ merged sections did not depend on what changed.
 
 from __future__ import annotations
 
-import dataclasses
 from collections.abc import Iterable
 from dataclasses import dataclass
 from typing import Any
 
-from olley_shared.schemas.full_car import FullCarModesResponse
 from olley_shared.schemas.report import (
     REPORT_SECTIONS,
     SECTION_FIELDS,
-    SECTION_INPUTS,
     HalfCarReport,
     HalfCarReportRequest,
     ReportSection,
     SectionRefusal,
+    section_include,
 )
-from pydantic import BaseModel, ValidationError
+from pydantic import ValidationError
 
 from olley_ui import state as st
 from olley_ui.client import ApiRejected, OlleyApi
 
 REPORT_PATH = "/half-car/report"
-
-
-@dataclass(frozen=True)
-class FullCarAnswer:
-    """What the full-car endpoints say about one setup (its model is the full car)."""
-
-    modes: FullCarModesResponse
-    """``/full-car/modes``: the roll frequency, the roll-stiffness split, Olley's rules."""
-    simulation: BaseModel
-    """``/full-car/simulate`` (a ``FullCarSimulationResponse``: its signals are read by name)."""
-    modes_changed: bool
-    simulation_changed: bool
 
 
 @dataclass(frozen=True)
@@ -61,12 +48,7 @@ class Answer:
     """The sections that this answer brought or dropped (the others are those of the answer
     before)."""
     requests: int
-    """How many requests it took: 1, or 0 when the setup moved nothing the API computes (with
-    the full car, up to 2 more: its modes and its simulation, each when its input moved)."""
-    full: FullCarAnswer | None = None
-    """The full car's answers when the setup's model is the full car."""
-    full_changed: bool = False
-    """Whether the full car's answers differ from the previous answer's (or came or went)."""
+    """How many requests it took: 1, or 0 when the setup moved nothing the API computes."""
 
     def refusal(self, *sections: ReportSection) -> list[SectionRefusal]:
         """The API's refusals of these sections for this setup."""
@@ -75,7 +57,7 @@ class Answer:
 
 def section_key(request: HalfCarReportRequest, section: ReportSection) -> str:
     """The part of ``request`` that ``section``'s answer depends on, as JSON."""
-    return request.model_dump_json(include=set(SECTION_INPUTS[section]))
+    return request.model_dump_json(include=section_include(section))
 
 
 def _rejected(error: ValidationError) -> ApiRejected:
@@ -99,9 +81,6 @@ class Pipeline:
         self._refused: dict[ReportSection, SectionRefusal] = {}
         self._valid: frozenset[ReportSection] = frozenset()
         """The sections of the last answer."""
-        self._full_keys: tuple[str, str] | None = None
-        """The full car's modes and simulation requests of the last full answer (as JSON)."""
-        self._full: FullCarAnswer | None = None
 
     def report(self, setup: st.Setup) -> Answer:
         """The slider path's sections of ``setup`` (every one but the later ones).
@@ -112,48 +91,7 @@ class Pipeline:
             ``ApiRejected`` with the API's message when it refuses the request (or the shared
             schema does, before it is sent), ``ApiUnavailable`` when it cannot be reached.
         """
-        answer = self._ask(setup, st.SLIDER_SECTIONS)
-        if setup.model != "full":
-            changed = self._full is not None
-            self._full, self._full_keys = None, None
-            return dataclasses.replace(answer, full_changed=changed)
-        full, requests = self._ask_full(setup)
-        return dataclasses.replace(
-            answer,
-            full=full,
-            full_changed=full.modes_changed or full.simulation_changed,
-            requests=answer.requests + requests,
-        )
-
-    def _ask_full(self, setup: st.Setup) -> tuple[FullCarAnswer, int]:
-        """The full car's modes and simulation of ``setup``: each asked for only when its
-        request differs from the last one's."""
-        try:
-            vehicle = st.full_car_vehicle(setup)
-            sim_request = st.full_car_simulation_request(setup)
-        except ValidationError as error:
-            raise _rejected(error) from None
-        keys = (vehicle.model_dump_json(), sim_request.model_dump_json())
-        old, old_keys = self._full, self._full_keys
-        requests = 0
-        if old is not None and old_keys is not None and old_keys[0] == keys[0]:
-            modes = old.modes
-        else:
-            modes = self._api.full_car_modes(vehicle)
-            requests += 1
-        if old is not None and old_keys is not None and old_keys[1] == keys[1]:
-            simulation = old.simulation
-        else:
-            simulation = self._api.full_car_simulate(sim_request)
-            requests += 1
-        full = FullCarAnswer(
-            modes=modes,
-            simulation=simulation,
-            modes_changed=old is None or modes is not old.modes,
-            simulation_changed=old is None or simulation is not old.simulation,
-        )
-        self._full, self._full_keys = full, keys
-        return full, requests
+        return self._ask(setup, st.SLIDER_SECTIONS)
 
     def later(self, setup: st.Setup) -> Answer:
         """The later sections of ``setup`` (the ride-limiting speed, the parameter study): the

@@ -8,10 +8,11 @@ Elements carry ``id`` attributes so that the end-to-end tests can read them.
 from __future__ import annotations
 
 import html
+import math
 from dataclasses import dataclass
-from typing import Literal
+from typing import Any, Literal
 
-from olley_shared.schemas.full_car import FullCarModesResponse
+from olley_shared.schemas.full_car import FullCarModesResponse, FullCarRandomResponse
 from olley_shared.schemas.half_car import (
     HalfCarModesResponse,
     HalfCarSimulationResponse,
@@ -240,6 +241,67 @@ def extremes_html(sim: HalfCarSimulationResponse) -> str:
     )
 
 
+FULL_CAR_CORNER_LABELS: dict[str, str] = {
+    "front_left": "Front left",
+    "front_right": "Front right",
+    "rear_left": "Rear left",
+    "rear_right": "Rear right",
+}
+
+
+def full_extremes_html(sim: Any) -> str:
+    """The full car's run (a ``FullCarSimulationResponse``): per corner, the travel's extremes,
+    the smallest tire load and when the tire leaves the ground; the body's largest roll."""
+    td = 'style="text-align:right;padding:1px 5px"'
+    th = 'style="text-align:right;padding:1px 5px;color:#374151;font-weight:600"'
+    corners = list(FULL_CAR_CORNER_LABELS)
+    e = sim.extremes
+
+    def leaves(corner: str) -> str:
+        time_s = sim.lift_off_time_s.get(corner)
+        if time_s is None:
+            return '<span style="color:#15803d">never</span>'
+        return f'<b id="olley-{corner}-lift-off-s" style="color:#b91c1c">{time_s:.3f} s</b>'
+
+    rows = [
+        (
+            "Travel min / max [mm]",
+            [
+                f"{1000 * e[f'{c}_suspension_travel_m'].minimum:+.0f} / "
+                f"{1000 * e[f'{c}_suspension_travel_m'].maximum:+.0f}"
+                for c in corners
+            ],
+        ),
+        (
+            "Smallest tire load [N]",
+            [
+                f"{getattr(sim.static_tire_load_n, c) + e[f'{c}_tire_force_n'].minimum:.0f}"
+                for c in corners
+            ],
+        ),
+        ("Tire leaves the ground", [leaves(c) for c in corners]),
+    ]
+    head = "".join(f"<th {th}>{FULL_CAR_CORNER_LABELS[c]}</th>" for c in corners)
+    body = "".join(
+        f'<tr><td style="padding:1px 0">{label}</td>'
+        + "".join(f"<td {td}>{cell}</td>" for cell in cells)
+        + "</tr>"
+        for label, cells in rows
+    )
+    roll = e["roll_rad"]
+    largest = max(abs(roll.minimum), abs(roll.maximum))
+    return (
+        f'<div style="{FONT}font-size:12.5px;color:#111827;padding:2px">'
+        '<div style="font-weight:700;margin-bottom:1px">Over the whole run (full car)</div>'
+        f'<div>Largest roll <b id="olley-full-max-roll-deg">{math.degrees(largest):.2f}</b>°'
+        "</div>"
+        f'<table style="border-collapse:collapse;width:100%"><tr><td></td>{head}</tr>{body}'
+        "</table>"
+        '<div style="font-size:11px;color:#6b7280;margin-top:2px">Found between the samples '
+        "too. Loads are one tire's, static plus dynamic.</div></div>"
+    )
+
+
 def waiting_html(text: str = "Waiting for the API's first answer…") -> str:
     """Placeholder of the readouts before the first answer."""
     return (
@@ -439,6 +501,67 @@ def comfort_html(
         f'<table style="border-collapse:collapse;width:100%">{holding}</table>'
         '<div style="font-size:11px;color:#6b7280;margin-top:2px">Gaussian load: lift-off '
         "when the dynamic load falls below minus the static load.</div></div>"
+    )
+
+
+def full_car_random_html(
+    rr: FullCarRandomResponse, road_label: str, coherence_label: str, speed_m_s: float
+) -> str:
+    """The full car's comfort and road-holding figures on two random tracks, per corner."""
+    colour = COMFORT_COLOURS.get(rr.comfort, "#374151")
+    words = (
+        f'<span style="display:inline-block;background:{colour};color:white;border-radius:4px;'
+        f'padding:1px 7px;font-weight:700;font-size:12px">{html.escape(rr.comfort)}</span>'
+    )
+    td = 'style="text-align:right;padding:1px 5px"'
+    th = 'style="text-align:right;padding:1px 5px;color:#374151;font-weight:600"'
+    corners = list(FULL_CAR_CORNER_LABELS)
+    head = "".join(f"<th {th}>{FULL_CAR_CORNER_LABELS[c]}</th>" for c in corners)
+
+    def row(label: str, key: str, cells: list[str]) -> str:
+        tds = "".join(
+            f'<td {td} id="olley-full-{key}-{c}">{cell}</td>'
+            for c, cell in zip(corners, cells, strict=True)
+        )
+        return f'<tr><td style="padding:1px 0">{label}</td>{tds}</tr>'
+
+    travel = rr.suspension_travel_rms_m
+    ratio = rr.dynamic_to_static_load_ratio
+    lift = rr.lift_off_probability
+    table = "".join(
+        [
+            f"<tr><td></td>{head}</tr>",
+            row(
+                "Travel r.m.s. [mm]",
+                "travel",
+                [f"{1000 * getattr(travel, c):.1f}" for c in corners],
+            ),
+            row(
+                "Dynamic / static load [%]",
+                "load",
+                [f"{100 * getattr(ratio, c):.1f}" for c in corners],
+            ),
+            row(
+                "Lift-off probability",
+                "lift",
+                [html.escape(fmt_probability(getattr(lift, c))) for c in corners],
+            ),
+        ]
+    )
+    return (
+        f'<div id="olley-full-random" style="{FONT}font-size:12.5px;color:#111827;padding:2px">'
+        f'<div style="color:#4b5563;margin-bottom:3px">{html.escape(road_label)}, '
+        f"{html.escape(coherence_label.lower())}, at {html.escape(fmt_speed(speed_m_s))}; "
+        "the driver's seat</div>"
+        '<div style="display:flex;align-items:baseline;gap:8px;flex-wrap:wrap">'
+        "<span>a<sub>w</sub></span>"
+        f'<b id="olley-full-aw" style="font-size:15px">'
+        f"{rr.weighted_seat_acceleration_rms_m_s2:.3f}</b> m/s² {words}</div>"
+        f'<div style="color:#4b5563">roll <b id="olley-full-roll-acc">'
+        f"{rr.roll_acceleration_rms_rad_s2:.3f}</b> rad/s² · pitch "
+        f"{rr.pitch_acceleration_rms_rad_s2:.3f} rad/s² r.m.s. · absorbed power "
+        f"{rr.absorbed_power_w:.2f} W</div>"
+        f'<table style="border-collapse:collapse;width:100%;margin-top:4px">{table}</table></div>'
     )
 
 

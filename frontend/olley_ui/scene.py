@@ -70,6 +70,7 @@ class CarScene:
         self._lock = threading.Lock()
         self._drawing = drawing
         self._lift_off = (False, False)
+        self._far_lift_off = (False, False)
         self._road_mesh_key: tuple[Any, ...] | None = None
         self._full_car = False
         """Whether the far (left) wheels of the full car are shown."""
@@ -394,9 +395,10 @@ class CarScene:
     # --- per frame ---------------------------------------------------------------------------
 
     @property
-    def lift_off(self) -> tuple[bool, bool]:
-        """Whether the front and rear tires are drawn red (lifted off) now."""
-        return self._lift_off
+    def lift_off(self) -> tuple[bool, bool, bool, bool]:
+        """Whether the front and rear tires, then the far front and rear tires of the full car,
+        are drawn red (lifted off) now."""
+        return (*self._lift_off, *self._far_lift_off)
 
     def apply(self, t: geo.CarTransforms) -> None:
         """Assign one frame's poses (call inside ``client.atomic()`` for a tear-free frame)."""
@@ -436,7 +438,8 @@ class CarScene:
         return self._full_car
 
     def apply_full(self, t: geo.FullCarTransforms) -> None:
-        """Assign one frame's poses of the full car (call inside ``client.atomic()``)."""
+        """Assign one frame's poses of the full car (call inside ``client.atomic()``): its far
+        tires red while they are off the ground, as the near ones."""
         self.apply(t.car)
         n = self._nodes
         for name, pose in (
@@ -445,6 +448,11 @@ class CarScene:
         ):
             n[name].position = pose.position
             n[name].wxyz = pose.wxyz
+        far = (t.front_left_lift_off, t.rear_left_lift_off)
+        if far != self._far_lift_off:
+            self._far_lift_off = far
+            n["front_left_tire"].color = TIRE_LIFT_OFF_COLOR if far[0] else TIRE_COLOR
+            n["rear_left_tire"].color = TIRE_LIFT_OFF_COLOR if far[1] else TIRE_COLOR
 
     def set_centres(self, centres: list[tuple[float | None, str, float]]) -> None:
         """Show the oscillation centres: (x from the CG [m] or None, character, frequency [Hz])."""

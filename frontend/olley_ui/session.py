@@ -415,13 +415,13 @@ class Session:
         goes out as one)."""
         with self._lock, self.client.atomic():
             views.draw(self.gui, answer)
-            sim = answer.report.simulation
-            full = answer.full
-            if full is not None:
-                if full.simulation_changed:
-                    self.animation.play_full(answer.setup, full.simulation)
-            elif sim is not None and ("simulation" in answer.changed or answer.full_changed):
-                self.animation.play(answer.setup, sim)  # (again, after the full car)
+            sim, full = answer.report.simulation, answer.report.full_car_simulation
+            # (A switch of model brings or drops the full car's simulation: play the other.)
+            if answer.setup.model == "full":
+                if full is not None and "full_car_simulation" in answer.changed:
+                    self.animation.play_full(answer.setup, full)
+            elif sim is not None and {"simulation", "full_car_simulation"} & answer.changed:
+                self.animation.play(answer.setup, sim)
             pb = answer.report.pitch_bounce
             if "pitch_bounce" in answer.changed and pb is not None:
                 self.scene.set_centres(

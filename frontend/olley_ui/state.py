@@ -21,10 +21,10 @@ import math
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from functools import reduce
-from typing import Any, Final, Literal
+from typing import Any, Final, Literal, get_args
 from urllib.parse import parse_qsl, urlencode
 
-from olley_shared.schemas.full_car import FullCarAxle, FullCarSimulationRequest, FullCarVehicle
+from olley_shared.schemas.full_car import FullCarAxle, FullCarVehicle
 from olley_shared.schemas.half_car import (
     Axle,
     BumpRoad,
@@ -35,8 +35,10 @@ from olley_shared.schemas.half_car import (
     StepRoad,
 )
 from olley_shared.schemas.report import (
+    FULL_CAR_SECTIONS,
     REPORT_SECTIONS,
     HalfCarReportRequest,
+    ReportFullCar,
     ReportRandom,
     ReportSection,
     ReportSimulation,
@@ -53,6 +55,7 @@ from olley_shared.vocabulary import (
     PsdKind,
     QuarterCarParameter,
     RoadKind,
+    TrackCoherence,
     Tracks,
 )
 from pydantic import BaseModel
@@ -90,9 +93,21 @@ TRACK_LABELS: Final[dict[Tracks, str]] = {
     "right": "Right wheels only",
 }
 """Which wheels of the full car the road (bump, pothole, step, sine) is under."""
+TRACK_COHERENCES: Final[tuple[TrackCoherence, ...]] = get_args(TrackCoherence)
+COHERENCE_LABELS: Final[dict[TrackCoherence, str]] = {
+    "identical": "Identical tracks",
+    "independent": "Independent tracks",
+    "isotropic": "Isotropic surface (Dodds & Robson)",
+}
+"""How the full car's left and right random tracks relate (its random response)."""
+DRIVER_SEAT_Y_M: Final = 0.35
+"""The seat of the full car's curves and random response: the driver's, 0.35 m left of the
+centre line (a left-hand-drive car; half a seat's spacing of some 0.7 m), over the CG: there
+the body's roll is felt as well as its bounce."""
 CHOICES: Final[dict[str, tuple[str, ...]]] = {
     "model": MODEL_KINDS,
     "full.tracks": ROAD_TRACKS,
+    "full.coherence": TRACK_COHERENCES,
     "road_kind": DASHBOARD_ROAD_KINDS,
     "psd_kind": PSD_KINDS,
     "iso8608.road_class": ROAD_CLASSES,
@@ -133,10 +148,15 @@ STUDY_GRID: Final[dict[str, Any]] = {
     "points": 200,
     "spacing": "log",
 }
-LATER_SECTIONS: Final[tuple[ReportSection, ...]] = ("parameter_study", "ride_limit")
+LATER_SECTIONS: Final[tuple[ReportSection, ...]] = (
+    "parameter_study",
+    "ride_limit",
+    "full_car_random_response",
+)
 """The sections asked for in a change's later request, once the sliders rest: the
-ride-limiting speed (a search over speeds, some 30 ms) and the parameter study (five frequency
-responses, the largest section: a quarter of the report's bytes)."""
+ride-limiting speed (a search over speeds, some 8 ms), the parameter study (five frequency
+responses, the largest section: a quarter of the report's bytes) and the full car's random
+response (two tracks and their coherence, some 12 ms: as long as the half car's whole report)."""
 SLIDER_SECTIONS: Final[tuple[ReportSection, ...]] = tuple(
     s for s in REPORT_SECTIONS if s not in LATER_SECTIONS
 )
@@ -177,6 +197,8 @@ class FullCarExtras:
     rear_anti_roll_bar_n_m_per_rad: float = 0.0
     tracks: Tracks = "both"
     """Which wheels the road is under (a random road is under both)."""
+    coherence: TrackCoherence = "isotropic"
+    """How the left and right tracks of the random response relate."""
 
 
 @dataclass(frozen=True)
@@ -843,7 +865,8 @@ def report_request(
     setup: Setup, sections: Iterable[ReportSection] = SLIDER_SECTIONS
 ) -> HalfCarReportRequest:
     """The ``HalfCarReportRequest`` of the setup: everything the dashboard shows, or the parts in
-    ``sections`` (the parameter study only when one is chosen).
+    ``sections`` (the parameter study only when one is chosen, the full car's sections only with
+    the full car).
 
     The seat is over the CG; the random response is integrated over 0.01-10 cycle/m.
     """
@@ -852,6 +875,7 @@ def report_request(
         if setup.study_parameter == "none"
         else ReportStudy(parameter=setup.study_parameter, axle="front", **STUDY_GRID)
     )
+    full = setup.model == "full"
     return HalfCarReportRequest(
         vehicle=setup.vehicle,
         speed_m_s=setup.speed_m_s,
@@ -871,7 +895,20 @@ def report_request(
         limits_exposure_time_h=ISO2631_EXPOSURE_H,
         study=study,
         tire=tire_parameters(setup),
-        sections=[s for s in sections if s != "parameter_study" or study is not None],
+        full_car=ReportFullCar(
+            vehicle=full_car_vehicle(setup),
+            tracks=road_tracks(setup),
+            coherence=setup.full.coherence,
+            seat_y_m=DRIVER_SEAT_Y_M,
+        )
+        if full
+        else None,
+        sections=[
+            s
+            for s in sections
+            if (s != "parameter_study" or study is not None)
+            and (full or s not in FULL_CAR_SECTIONS)
+        ],
         **FREQUENCY_GRID,
     )
 
@@ -916,19 +953,6 @@ def full_car_vehicle(setup: Setup) -> FullCarVehicle:
 def road_tracks(setup: Setup) -> Tracks:
     """The tracks the road is under: the chosen ones, both for a random road."""
     return "both" if setup.road_kind == "random" else setup.full.tracks
-
-
-def full_car_simulation_request(setup: Setup) -> FullCarSimulationRequest:
-    """The ``/full-car/simulate`` request of the setup: the half car's road, speed, duration
-    and time step, under the chosen tracks."""
-    return FullCarSimulationRequest(
-        vehicle=full_car_vehicle(setup),
-        road=road_input(setup),
-        tracks=road_tracks(setup),
-        speed_m_s=setup.speed_m_s,
-        duration_s=round(simulation_duration_s(setup), 3),
-        time_step_s=TIME_STEP_S,
-    )
 
 
 def same_excitation(a: Setup, b: Setup) -> bool:

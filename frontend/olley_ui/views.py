@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from olley_shared.schemas.report import ReportSection
@@ -17,7 +18,7 @@ from olley_shared.schemas.road import Iso8608ClassOut
 
 from olley_ui import readouts as ro
 from olley_ui import state as st
-from olley_ui.layout import CURVE_KINDS, STUDY_HINT_HTML, Gui
+from olley_ui.layout import CURVE_KINDS, FULL_CAR_HINT_HTML, STUDY_HINT_HTML, Gui
 from olley_ui.pipeline import Answer
 
 STUDY_UNITS: dict[str, tuple[str, float]] = {
@@ -71,7 +72,7 @@ def draw_readouts(gui: Gui, answer: Answer) -> None:
             pitch_bounce=r.pitch_bounce,
             wheelbase_m=answer.setup.wheelbase_m,
             half_car=r.half_car_modes,
-            full_car=answer.full.modes if answer.full is not None else None,
+            full_car=r.full_car_modes,
         )
     )
 
@@ -215,8 +216,54 @@ def draw_tires(gui: Gui, answer: Answer) -> None:
     gui.tire_html.content = ro.tire_html([("front", front), ("rear", rear)], answer.setup.speed_m_s)
 
 
+def draw_full_car(gui: Gui, answer: Answer) -> None:
+    """The full car's in-phase and anti-phase curves and its figures per corner on two random
+    tracks (Full car tab); a hint with the half car."""
+    r = answer.report
+    if answer.setup.model != "full":
+        gui.full_random_html.content = FULL_CAR_HINT_HTML
+        return
+    inp, anti = r.full_car_in_phase, r.full_car_anti_phase
+    if inp is not None and anti is not None:
+        marks, label = _marker(answer)
+        gui.charts["full_seat"].update(
+            inp.frequency_hz,
+            [inp.seat_acceleration_m_s2_per_m, anti.seat_acceleration_m_s2_per_m],
+            [marks],
+            marker_labels=[label],
+        )
+        gui.charts["full_load"].update(
+            inp.frequency_hz,
+            [
+                np.asarray(getattr(curves, f"{axle}_left_dynamic_tire_load_n_per_m")) / 1000.0
+                for axle in ("front", "rear")
+                for curves in (inp, anti)
+            ],
+            [marks],
+            marker_labels=[label],
+        )
+    refused = answer.refusal("full_car_random_response")
+    if refused:
+        gui.full_random_html.content = ro.comfort_rejected_html(
+            sorted({x.message for x in refused})
+        )
+        return
+    rr = r.full_car_random_response
+    if rr is None:  # asked for once the sliders rest
+        gui.full_random_html.content = ro.waiting_html("Computing the random response…")
+    else:
+        s = answer.setup
+        gui.full_random_html.content = ro.full_car_random_html(
+            rr, st.psd_label(s), st.COHERENCE_LABELS[s.full.coherence], s.speed_m_s
+        )
+
+
 def draw_time(gui: Gui, answer: Answer) -> None:
     """The time response that the animation plays, and the run's extremes."""
+    full = answer.report.full_car_simulation
+    if answer.setup.model == "full" and full is not None:
+        _draw_full_time(gui, answer, full)
+        return
     sim = answer.report.simulation
     if sim is None:
         return
@@ -236,6 +283,7 @@ def draw_time(gui: Gui, answer: Answer) -> None:
         ],
         [starts],
         x_range=(0.0, sim.time_s[-1]),
+        curve_labels=list(TIME_LABELS),
         marker_labels=[
             f"front tire leaves the ground at {sim.front_lift_off_time_s:.3f} s"
             if sim.front_lift_off_time_s is not None
@@ -243,6 +291,44 @@ def draw_time(gui: Gui, answer: Answer) -> None:
         ],
     )
     gui.time_html.content = ro.extremes_html(sim)
+
+
+TIME_LABELS = ("road under front wheel", "body bounce (CG)", "front wheel", "rear wheel")
+"""The Time chart's curves with the half car (its spec's labels)."""
+
+
+def _draw_full_time(gui: Gui, answer: Answer, sim: Any) -> None:
+    """The full car's run (a ``FullCarSimulationResponse``): the road under the front wheels
+    of its track, the bounce, the roll as the motion of a side at half the front track, and
+    the front wheels."""
+    tracks = sim.tracks
+    lift = [
+        sim.time_s[i]
+        for c in ("front_left", "front_right")
+        for i, flag in enumerate(getattr(sim, f"{c}_lift_off"))
+        if flag and (i == 0 or not getattr(sim, f"{c}_lift_off")[i - 1])
+    ]
+    half_track = 0.5 * answer.setup.full.front_track_m
+    road = "both tracks" if tracks == "both" else f"{tracks} wheels"
+    gui.charts["time"].update(
+        sim.time_s,
+        [
+            1000.0 * np.asarray(sim.road_front_m),
+            1000.0 * np.asarray(sim.bounce_m),
+            1000.0 * half_track * np.asarray(sim.roll_rad),
+            1000.0 * np.asarray(sim.front_left_wheel_m),
+        ],
+        [sorted(lift)],
+        x_range=(0.0, sim.time_s[-1]),
+        curve_labels=[
+            f"road under the front ({road})",
+            "body bounce (CG)",
+            f"roll × t_f/2 (left side, {half_track:.2f} m)",
+            "front left wheel",
+        ],
+        marker_labels=["a front tire leaves the ground" if lift else "no front lift-off"],
+    )
+    gui.time_html.content = ro.full_extremes_html(sim)
 
 
 def draw_speed_line(gui: Gui, setup: st.Setup, answer: Answer | None) -> None:
@@ -272,7 +358,10 @@ class Panel:
 
 
 PANELS: tuple[Panel, ...] = (
-    Panel(draw_readouts, frozenset({"quarter_cars", "pitch_bounce", "half_car_modes"})),
+    Panel(
+        draw_readouts,
+        frozenset({"quarter_cars", "pitch_bounce", "half_car_modes", "full_car_modes"}),
+    ),
     # The curves' markers are the simulation's excitation frequency.
     Panel(draw_frequency, frozenset({"quarter_cars", "simulation"})),
     Panel(draw_wheelbase, frozenset({"wheelbase_filter", "half_car_response", "simulation"})),
@@ -280,12 +369,16 @@ PANELS: tuple[Panel, ...] = (
     Panel(draw_ride, frozenset({"random_response", "limits"})),
     Panel(draw_comfort, frozenset({"random_response", "limits", "ride_limit"})),
     Panel(draw_tires, frozenset({"tires"})),
-    Panel(draw_time, frozenset({"simulation"})),
+    Panel(draw_time, frozenset({"simulation", "full_car_simulation"})),
+    Panel(
+        draw_full_car,
+        frozenset({"full_car_response", "full_car_random_response", "simulation"}),
+    ),
 )
 
 
 def draw(gui: Gui, answer: Answer) -> None:
     """Redraw every panel whose sections ``answer`` changed."""
     for panel in PANELS:
-        if panel.sections & answer.changed or (panel.draw is draw_readouts and answer.full_changed):
+        if panel.sections & answer.changed:
             panel.draw(gui, answer)

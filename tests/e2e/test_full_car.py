@@ -19,6 +19,7 @@ from typing import Any
 
 import httpx
 import pytest
+from olley.api.report import full_car_simulation_request
 from olley_ui import state as st
 from olley_ui.readouts import fmt_hz
 
@@ -143,8 +144,10 @@ def test_full_car_rolls_on_a_left_bump_and_its_bar_moves_rule_4(
         left = st.set_value(full, "full.tracks", "left")
         sim = httpx.post(
             f"{h.api_url(stack[0])}/api/v1/full-car/simulate",
-            json=st.full_car_simulation_request(
-                st.set_value(left, "full.front_anti_roll_bar_n_m_per_rad", 100_000.0)
+            json=full_car_simulation_request(
+                st.report_request(
+                    st.set_value(left, "full.front_anti_roll_bar_n_m_per_rad", 100_000.0)
+                )
             ).model_dump(mode="json"),
         ).json()
         peak = max(abs(r) for r in sim["roll_rad"])  # the true roll's largest

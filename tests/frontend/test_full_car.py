@@ -12,7 +12,9 @@ from typing import Any
 import numpy as np
 import pytest
 from fastapi.testclient import TestClient
+from olley.api import report
 from olley.api.main import create_app
+from olley_shared.schemas.report import FULL_CAR_SECTIONS
 from olley_ui import geometry as geo
 from olley_ui import layout, views
 from olley_ui import state as st
@@ -65,13 +67,21 @@ def test_full_car_wheels_are_half_the_half_cars_axles(http: TestClient) -> None:
     assert half["sprung_mass_kg"] == pytest.approx(v.sprung_mass_kg)
 
 
+def _simulation_request(setup: st.Setup) -> Any:
+    """The /full-car/simulate request that the setup's report implies."""
+    return report.full_car_simulation_request(st.report_request(setup))
+
+
 def test_simulation_request_follows_the_road_and_its_tracks() -> None:
     left = st.set_value(FULL, "full.tracks", "left")
-    request = st.full_car_simulation_request(left)
+    request = _simulation_request(left)
     assert request.tracks == "left" and request.road == left.bump
     assert request.duration_s == pytest.approx(st.simulation_duration_s(left), abs=1e-3)
     random = st.set_value(left, "road_kind", "random")
-    assert st.full_car_simulation_request(random).tracks == "both"
+    assert _simulation_request(random).tracks == "both"
+    # The half car's report has no full car, and asks for none of its sections.
+    half = st.report_request(st.Setup())
+    assert half.full_car is None and not set(half.sections) & set(FULL_CAR_SECTIONS)
 
 
 def test_share_link_keeps_the_full_car() -> None:
@@ -85,26 +95,39 @@ def test_share_link_keeps_the_full_car() -> None:
 
 
 def test_pipeline_asks_for_what_the_full_car_change_moves(http: TestClient) -> None:
+    # The full car rides in the same reports: one request a change, asking only for the
+    # sections whose inputs moved, and its random response in the later request (issue 11's
+    # two requests hold for the full car too).
     api = _api(http)
     pipeline = Pipeline(api)
-    half = pipeline.report(st.Setup())
-    assert half.full is None and api.requests_sent == 1
-    answer = pipeline.report(FULL)  # the report is in hand: the modes and the simulation
-    assert answer.full is not None and answer.full_changed and api.requests_sent == 3
+    pipeline.report(st.Setup())
+    assert api.requests_sent == 1
+    slider = set(FULL_CAR_SECTIONS) - {"full_car_random_response"}
+    answer = pipeline.report(FULL)  # the half car's sections are in hand
+    assert api.requests_sent == 2 and answer.changed == slider
+    assert answer.report.full_car_modes is not None and answer.report.simulation is not None
+    assert pipeline.needs(FULL, st.LATER_SECTIONS) == list(st.LATER_SECTIONS)
+    later = pipeline.later(FULL)
+    assert api.requests_sent == 3 and later.report.full_car_random_response is not None
     # The road's tracks: the full car's simulation alone.
     left = st.set_value(FULL, "full.tracks", "left")
     answer = pipeline.report(left)
-    assert answer.full is not None and api.requests_sent == 4
-    assert answer.full.simulation_changed and not answer.full.modes_changed
-    # An anti-roll bar: its modes and its simulation (the half car's report does not see it).
+    assert api.requests_sent == 4 and answer.changed == {"full_car_simulation"}
+    assert pipeline.needs(left, st.LATER_SECTIONS) == []
+    # An anti-roll bar: the full car's sections (the half car does not see it).
     bar = st.set_value(left, "full.front_anti_roll_bar_n_m_per_rad", 30_000.0)
     answer = pipeline.report(bar)
-    assert answer.full is not None and api.requests_sent == 6
-    assert answer.full.modes_changed and answer.full.simulation_changed
-    again = pipeline.report(bar)
-    assert again.requests == 0 and not again.full_changed and api.requests_sent == 6
+    assert api.requests_sent == 5 and answer.changed == set(FULL_CAR_SECTIONS)
+    assert answer.report.full_car_random_response is None  # (not the old bar's)
+    # The random tracks' coherence: the full car's random response alone, later.
+    coherent = st.set_value(bar, "full.coherence", "independent")
+    answer = pipeline.report(coherent)
+    # (the bar moves neither the half car's study nor its ride-limiting speed)
+    assert answer.requests == 0
+    assert pipeline.needs(coherent, st.LATER_SECTIONS) == ["full_car_random_response"]
     back = pipeline.report(st.set_value(bar, "model", "half"))
-    assert back.full is None and back.full_changed and api.requests_sent == 6
+    assert back.requests == 0 and back.changed >= slider
+    assert back.report.full_car_modes is None
 
 
 def _gui() -> Any:
@@ -140,7 +163,7 @@ def test_readouts_show_the_roll_and_rule_4_of_the_full_car(http: TestClient) -> 
 
 def test_a_left_bump_rolls_the_drawn_body(http: TestClient) -> None:
     setup = st.set_value(FULL, "full.tracks", "left")
-    sim = _api(http).full_car_simulate(st.full_car_simulation_request(setup))
+    sim = _api(http).full_car_simulate(_simulation_request(setup))
     track, full = full_car_tracks(sim, setup)
     assert np.max(np.abs(full.roll_rad)) > 1e-3
     assert np.max(full.front_left_wheel_m) > 10 * np.max(np.abs(track.front_wheel_m))
@@ -182,3 +205,30 @@ def test_layout_hides_the_roll_frequency_slider_for_the_full_car() -> None:
     layout.show_road_widgets(gui, FULL)
     assert not handles["roll_frequency_hz"].visible and gui.full_folder.visible
     assert choices["full.tracks"].visible and gui.full_note_html.visible
+
+
+def test_the_far_tires_turn_red_while_they_are_off_the_ground() -> None:
+    # The far (left) tires' flags are the API's front_left_lift_off and rear_left_lift_off:
+    # every flag since the last frame shows, as the near tires'.
+    t = np.linspace(0.0, 1.0, 11)
+    flags = np.zeros(11, dtype=bool)
+    front_left = flags.copy()
+    front_left[4] = True  # off the ground at 0.4 s only
+    full = geo.FullCarTrack(
+        roll_rad=np.zeros(11),
+        front_left_wheel_m=np.zeros(11),
+        rear_left_wheel_m=np.zeros(11),
+        front_track_m=1.5,
+        rear_track_m=1.48,
+        front_left_lift_off=front_left,
+        rear_left_lift_off=flags,
+    )
+    assert full.far_lift_off_between(t, 0.32, 0.48) == (True, False)
+    assert full.far_lift_off_between(t, 0.41, 0.49) == (True, False)  # sample 4 holds to 0.5
+    assert full.far_lift_off_between(t, 0.51, 0.9) == (False, False)
+    drawing = geo.car_drawing(1.2, 1.4)
+    sample = geo.CarSample(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, False, False)
+    pose = geo.full_car_transforms(
+        drawing, sample, geo.FullCarSample(0.0, 0.0, 0.0), 1.5, 1.48, 1.0, (True, False)
+    )
+    assert (pose.front_left_lift_off, pose.rear_left_lift_off) == (True, False)

@@ -15,7 +15,7 @@ from fastapi.testclient import TestClient
 from hypothesis import given, settings
 from hypothesis import strategies as hs
 from olley.api.main import create_app
-from olley_shared.schemas.report import REPORT_SECTIONS, SECTION_FIELDS
+from olley_shared.schemas.report import FULL_CAR_SECTIONS, REPORT_SECTIONS, SECTION_FIELDS
 from olley_ui import state as st
 from olley_ui.client import ApiRejected, OlleyApi
 from olley_ui.pipeline import Answer, Pipeline
@@ -49,11 +49,16 @@ def test_one_request_answers_every_slider_section(http: TestClient) -> None:
     api = _api(http)
     answer = Pipeline(api).report(st.Setup())
     assert api.requests_sent == 1 and answer.requests == 1
-    assert answer.changed == set(st.SLIDER_SECTIONS)
+    assert answer.changed == set(st.SLIDER_SECTIONS) - set(FULL_CAR_SECTIONS)
     fresh = _fresh(http, st.Setup())
     _same_as_fresh(answer, fresh, st.SLIDER_SECTIONS)
     # The later request's: the ride-limiting speed and the parameter study.
     assert answer.report.ride_limiting_speed is None and answer.report.parameter_study is None
+    # The full car: the same one request, with its sections too.
+    full = st.set_value(st.Setup(), "model", "full")
+    answer = Pipeline(api).report(full)
+    assert api.requests_sent == 2 and answer.changed == set(st.SLIDER_SECTIONS)
+    _same_as_fresh(answer, _fresh(http, full), st.SLIDER_SECTIONS)
 
 
 def test_a_change_asks_only_for_what_it_moves(http: TestClient) -> None:
@@ -83,9 +88,10 @@ def test_the_later_sections_are_the_second_request_and_never_stale(http: TestCli
     api = _api(http)
     pipeline = Pipeline(api)
     pipeline.report(st.Setup())
-    assert pipeline.needs(st.Setup(), st.LATER_SECTIONS) == list(st.LATER_SECTIONS)
+    half_later = ["parameter_study", "ride_limit"]  # (the full car's random response: its own)
+    assert pipeline.needs(st.Setup(), st.LATER_SECTIONS) == half_later
     later = pipeline.later(st.Setup())
-    assert later.changed == set(st.LATER_SECTIONS) and api.requests_sent == 2
+    assert later.changed == set(half_later) and api.requests_sent == 2
     _same_as_fresh(later, _fresh(http, st.Setup()), [*st.SLIDER_SECTIONS, *st.LATER_SECTIONS])
     # The speed does not move it (it is searched over speeds); the vehicle does, and then the
     # report leaves it out instead of showing the old car's.

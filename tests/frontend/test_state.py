@@ -12,7 +12,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as hs
 from olley_shared.schemas.half_car import HalfCarVehicle
-from olley_shared.schemas.report import REPORT_SECTIONS, HalfCarReportRequest
+from olley_shared.schemas.report import FULL_CAR_SECTIONS, REPORT_SECTIONS, HalfCarReportRequest
 from olley_shared.vocabulary import QUARTER_CAR_PARAMETERS, ROAD_KINDS
 from olley_ui import state as st
 
@@ -127,7 +127,10 @@ def test_the_report_request_is_a_valid_shared_request(kind: str) -> None:
         assert request.psd.kind == psd_kind
         assert request.roll_frequency_hz == 1.1
         assert request.study is not None and request.study.parameter == "unsprung_mass_kg"
-        assert set(request.sections) == set(st.SLIDER_SECTIONS)
+        assert set(request.sections) == set(st.SLIDER_SECTIONS) - set(FULL_CAR_SECTIONS)
+        full = st.report_request(st.set_value(p, "model", "full"))
+        assert set(full.sections) == set(st.SLIDER_SECTIONS) and full.full_car is not None
+        assert full.full_car.vehicle == st.full_car_vehicle(p)
     off = st.report_request(st.set_value(s, "study_parameter", "none"))
     assert off.study is None and "parameter_study" not in off.sections
     assert st.report_request(st.Setup(), ["ride_limit"]).sections == ["ride_limit"]

@@ -97,3 +97,74 @@ def test_a_panel_is_drawn_only_when_its_sections_changed(answer: Answer) -> None
 def test_the_ride_note_names_the_bands_above_a_limit() -> None:
     assert views.exceedances([0.1, 0.5, 0.2], [0.3, 0.3, 0.3], [1.0, 1.25, 1.6]) == [1.25]
     assert views.exceedances([0.1], [0.3], [1.0]) == []
+
+
+def test_the_full_car_tab_draws_the_full_cars_curves_and_corners(http: TestClient) -> None:
+    # The Full car tab's curves are /full-car/frequency-response's at the driver's seat, in
+    # phase and anti-phase; its table is /full-car/random-response's, per corner; the Time tab
+    # plays /full-car/simulate's run. The half car shows a hint instead.
+    full = st.set_values(st.Setup(), {"model": "full", "full.front_anti_roll_bar_n_m_per_rad": 8e3})
+    pipeline = Pipeline(OlleyApi("http://testserver", http=http))
+    pipeline.report(full)
+    answer = pipeline.later(full)
+    gui = _gui()
+    views.draw(gui, dataclasses.replace(answer, changed=frozenset(REPORT_SECTIONS)))
+    vehicle = st.full_car_vehicle(full).model_dump(mode="json")
+    curves = {}
+    for inputs in ("in_phase", "anti_phase"):
+        response = http.post(
+            "/api/v1/full-car/frequency-response",
+            json={
+                "vehicle": vehicle,
+                "speed_m_s": full.speed_m_s,
+                "inputs": inputs,
+                "seat_x_m": 0.0,
+                "seat_y_m": st.DRIVER_SEAT_Y_M,
+                **st.FREQUENCY_GRID,
+            },
+        )
+        assert response.status_code == 200, response.text
+        curves[inputs] = response.json()
+    x, ys, _, _ = gui.charts["full_seat"].calls[-1]
+    assert x == curves["in_phase"]["frequency_hz"]
+    assert ys == [curves[i]["seat_acceleration_m_s2_per_m"] for i in ("in_phase", "anti_phase")]
+    _, loads, _, _ = gui.charts["full_load"].calls[-1]
+    expected = [
+        np.asarray(curves[i][f"{axle}_left_dynamic_tire_load_n_per_m"]) / 1000.0
+        for axle in ("front", "rear")
+        for i in ("in_phase", "anti_phase")
+    ]
+    for got, want in zip(loads, expected, strict=True):
+        assert got == pytest.approx(want, rel=1e-15)
+    # The driver sits off the centre line: anti-phase roads (roll) reach the seat.
+    assert max(ys[1]) > 0.1 * max(ys[0])
+    random = http.post(
+        "/api/v1/full-car/random-response",
+        json={
+            "vehicle": vehicle,
+            "road": full.iso8608.model_dump(mode="json"),
+            "speed_m_s": full.speed_m_s,
+            "coherence": full.full.coherence,
+            "seat_x_m": 0.0,
+            "seat_y_m": st.DRIVER_SEAT_Y_M,
+            "n_min_cycles_per_m": 0.01,
+            "n_max_cycles_per_m": 10.0,
+        },
+    ).json()
+    table = gui.full_random_html.content
+    a_w = random["weighted_seat_acceleration_rms_m_s2"]
+    assert f'id="olley-full-aw" style="font-size:15px">{a_w:.3f}<' in table
+    travel = random["suspension_travel_rms_m"]["rear_right"]
+    assert f'id="olley-full-travel-rear_right">{1000 * travel:.1f}<' in table
+    # The Time tab: the full car's run, its roll drawn as the motion of the left side.
+    sim = answer.report.full_car_simulation
+    assert sim is not None
+    t, signals, _, kw = gui.charts["time"].calls[-1]
+    half_track = 0.5 * full.full.front_track_m
+    assert t == sim.time_s
+    assert signals[2] == pytest.approx(1000.0 * half_track * np.asarray(sim.roll_rad))
+    assert "roll" in kw["curve_labels"][2]
+    assert "olley-full-max-roll-deg" in gui.time_html.content
+    half = _gui()
+    views.draw_full_car(half, dataclasses.replace(answer, setup=st.Setup()))
+    assert half.full_random_html.content == layout.FULL_CAR_HINT_HTML

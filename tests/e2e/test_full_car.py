@@ -134,6 +134,14 @@ def test_full_car_rolls_on_a_left_bump_and_its_bar_moves_rule_4(
         stiff_hz = fmt_hz(stiff_modes["roll_frequency_hz"])
         assert _wait(page, "#olley-roll-hz", None, stiff_hz) == stiff_hz
 
+        # The Full car tab: the driver's a_w on two random tracks (isotropic), the API's.
+        page.get_by_role("tab", name="Full car", exact=True).click()
+        stiff_left = st.set_value(stiff, "full.tracks", "left")
+        body = st.report_request(stiff_left, ["full_car_random_response"]).model_dump(mode="json")
+        r = httpx.post(f"{h.api_url(stack[0])}/api/v1/half-car/report", json=body)
+        a_w = f"{r.json()['full_car_random_response']['weighted_seat_acceleration_rms_m_s2']:.3f}"
+        assert _wait(page, "#olley-full-aw", None, a_w) == a_w
+
         # The screenshot: the full car in its three-quarter view, caught rolling over the left
         # bump (slow motion, the motion drawn 4× larger, paused at a large roll).
         page.get_by_role("tab", name="View", exact=True).click()

@@ -11,10 +11,13 @@ free loopback ports, and drives each with ``--clients`` concurrent keep-alive co
 
 - hello world: ``GET /``, each client sending its next request as soon as the answer is in;
 - frequency response: ``POST /api/v1/quarter-car/frequency-response``, the lecture's quarter
-  car on 400 log-spaced points, the same way;
+  car on 400 log-spaced points, the same way: the same body each time (a room on one preset:
+  after the first, every answer comes from the API's response cache), then a new body each time
+  (a spring rate of its own: every answer computed);
 - report: ``POST /api/v1/half-car/report`` of the dashboard's default setup, the sections of a
-  slider change (everything but the parameter study and the ride-limiting speed), the same way;
-- report, paced: the same report, each client sending one every ``--pace`` seconds (a room of
+  slider change (everything but the parameter study and the ride-limiting speed), the same way
+  (the same body, then every body new);
+- report, paced: new reports, each client sending one every ``--pace`` seconds (a room of
   students, each changing a slider that often), so the figures are latencies, not a queue.
 
 The client is a minimal HTTP/1.1 client on raw sockets (asyncio, one process): it writes the
@@ -73,12 +76,18 @@ def _request(method: str, path: str, port: int, body: bytes = b"") -> bytes:
     return (head + "\r\n").encode() + body
 
 
-async def _drive(request: bytes, port: int, clients: int, seconds: float, pace_s: float) -> Result:
+async def _drive(
+    requests: list[bytes], port: int, clients: int, seconds: float, pace_s: float
+) -> Result:
+    """Drive the server with the requests in turn (one: the same request again and again)."""
     latencies: list[float] = []
     errors = 0
+    sent = 0
 
     async def exchange(reader: asyncio.StreamReader, writer: asyncio.StreamWriter) -> bool:
-        writer.write(request)
+        nonlocal sent
+        writer.write(requests[sent % len(requests)])
+        sent += 1
         head = await reader.readuntil(b"\r\n\r\n")
         length = next(
             int(line.split(b":", 1)[1])
@@ -117,6 +126,30 @@ async def _drive(request: bytes, port: int, clients: int, seconds: float, pace_s
     offsets = [pace_s * i / clients for i in range(clients)] if pace_s > 0.0 else [0.0] * clients
     await asyncio.gather(*(client(start, o) for o in offsets))
     return Result(latencies, errors, time.perf_counter() - start)
+
+
+DISTINCT = 40_000
+"""Distinct frequency-response bodies (a quarter as many reports): more than a run sends, and
+far more than the response cache keeps."""
+
+
+def _distinct_frequency_bodies(n: int) -> list[dict[str, object]]:
+    vehicle = FREQUENCY_BODY["vehicle"]
+    return [
+        {**FREQUENCY_BODY, "vehicle": {**vehicle, "spring_rate_n_per_m": 60_000.0 + 0.5 * k}}
+        for k in range(n)
+    ]
+
+
+def _distinct_report_bodies(n: int) -> list[bytes]:
+    return [
+        st.report_request(
+            st.set_value(st.Setup(), "vehicle.front.spring_rate_n_per_m", 30_000.0 + 0.5 * k)
+        )
+        .model_dump_json()
+        .encode()
+        for k in range(n)
+    ]
 
 
 def _start(command: list[str], ready_url: str) -> subprocess.Popen[bytes]:
@@ -166,7 +199,7 @@ def main() -> int:
         )
         try:
             got = asyncio.run(
-                _drive(_request("GET", "/", port), port, args.clients, args.seconds, 0.0)
+                _drive([_request("GET", "/", port)], port, args.clients, args.seconds, 0.0)
             )
             rows.append((workers, "hello world", got))
         finally:
@@ -180,12 +213,26 @@ def main() -> int:
             f"http://127.0.0.1:{port}/api/v1/health",
         )
         try:
-            frequency = _request("POST", FREQUENCY_PATH, port, json.dumps(FREQUENCY_BODY).encode())
-            report = _request("POST", "/api/v1/half-car/report", port, REPORT_BODY)
+            frequency = [
+                _request("POST", FREQUENCY_PATH, port, json.dumps(FREQUENCY_BODY).encode())
+            ]
+            report = [_request("POST", "/api/v1/half-car/report", port, REPORT_BODY)]
+            # Every request a new design (a spring rate of its own): none is in the API's
+            # response cache, so these figures are those of computing every answer.
+            frequencies = [
+                _request("POST", FREQUENCY_PATH, port, json.dumps(body).encode())
+                for body in _distinct_frequency_bodies(DISTINCT)
+            ]
+            reports = [
+                _request("POST", "/api/v1/half-car/report", port, body)
+                for body in _distinct_report_bodies(DISTINCT // 4)
+            ]
             for name, request, pace in (
-                ("frequency response, 400 points", frequency, 0.0),
-                ("report of a slider change", report, 0.0),
-                (f"report, one per {args.pace:g} s per client", report, args.pace),
+                ("frequency response, the same body", frequency, 0.0),
+                ("frequency response, every body new", frequencies, 0.0),
+                ("report, the same body", report, 0.0),
+                ("report, every body new", reports, 0.0),
+                (f"report, new, one per {args.pace:g} s per client", reports, args.pace),
             ):
                 got = asyncio.run(_drive(request, port, args.clients, args.seconds, pace))
                 rows.append((workers, name, got))

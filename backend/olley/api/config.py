@@ -43,6 +43,15 @@ class Settings(BaseSettings):
         "0.3-0.4 s against 0.5-0.6 s. Two, not one, so that a long request (a ride-limiting "
         "speed, a long simulation) does not hold up every other.",
     )
+    response_cache_bytes: int = Field(
+        default=64 * 1024 * 1024,
+        ge=0,
+        le=2**34,
+        description="The most bytes of answers each worker process keeps to answer a repeated "
+        "POST (same path, body and Accept) from memory, least recently used out first; 0: no "
+        "cache. A lecture hall sends the same body many times (one preset, one step of the "
+        "tour); sweeps are never cached.",
+    )
     cors_allow_origins: list[str] = Field(
         default_factory=list,
         description='Origins allowed by CORS, e.g. ["http://localhost:8080"]; empty: no CORS.',

@@ -16,6 +16,7 @@ from fastapi.middleware.cors import CORSMiddleware
 from fastapi.routing import APIRoute
 
 from olley import __version__
+from olley.api.cache import ResponseCacheMiddleware
 from olley.api.config import Settings
 from olley.api.docs import install_offline_docs
 from olley.api.errors import install_error_handlers
@@ -124,5 +125,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             allow_methods=["GET", "POST"],
             allow_headers=["*"],
         )
+    # The size limit outermost: the cache reads only bodies within it.
+    app.add_middleware(ResponseCacheMiddleware, max_bytes=settings.response_cache_bytes)
     app.add_middleware(BodySizeLimitMiddleware, max_body_bytes=settings.max_body_bytes)
     return app

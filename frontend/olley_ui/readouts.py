@@ -47,6 +47,11 @@ def fmt_hz(value: float) -> str:
     return f"{value:.3f}" if abs(value) < 10.0 else f"{value:.2f}"
 
 
+def fmt_ratio(value: float) -> str:
+    """A damping ratio as shown: 2 decimals, and an undamped mode's ±1e-17 as 0.00 (not -0.00)."""
+    return f"{abs(value):.2f}" if abs(value) < 0.005 else f"{value:.2f}"
+
+
 def fmt_centre(x_m: float | None, wheelbase_m: float) -> str:
     """Where an oscillation centre lies, in words."""
     if x_m is None:
@@ -110,7 +115,7 @@ def readouts_html(r: Readouts) -> str:
             f'<td style="text-align:right;padding:2px 6px"><b id="olley-{key}-hz">'
             f"{fmt_hz(mode.natural_frequency_hz)}</b> Hz"
             f'<span style="color:#6b7280"> &nbsp;ζ <span id="olley-{key}-zeta">'
-            f"{mode.damping_ratio:.2f}</span></span></td>"
+            f"{fmt_ratio(mode.damping_ratio)}</span></span></td>"
         )
 
     th = 'style="text-align:right;padding:2px 6px;color:#374151;font-weight:600"'
@@ -172,7 +177,7 @@ def half_car_html(modes: HalfCarModesResponse | None) -> str:
         return ""
     parts = [
         f'{html.escape(m.character)} <b id="olley-hc{i}-hz">{fmt_hz(m.natural_frequency_hz)}</b>'
-        f" Hz ζ {m.damping_ratio:.2f}"
+        f" Hz ζ {fmt_ratio(m.damping_ratio)}"
         for i, m in enumerate(modes.modes)
     ]
     return (

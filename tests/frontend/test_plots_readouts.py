@@ -126,3 +126,9 @@ def test_half_car_line() -> None:
     line = readouts.half_car_html(modes)
     assert '<b id="olley-hc0-hz">1.100</b>' in line and "front wheel hop" in line
     assert readouts.half_car_html(None) == ""
+
+
+def test_an_undamped_modes_ratio_shows_as_zero_not_minus_zero() -> None:
+    # An undamped mode's eigenvalue has a real part of ±1e-17 (rounding): ζ shows as 0.00.
+    assert readouts.fmt_ratio(-1e-17) == "0.00" and readouts.fmt_ratio(1e-17) == "0.00"
+    assert readouts.fmt_ratio(0.254) == "0.25" and readouts.fmt_ratio(-0.3) == "-0.30"

@@ -13,7 +13,7 @@ from typing import Any, Final
 import viser
 from olley_shared.schemas.report import STUDY_FACTORS
 
-from olley_ui import explore
+from olley_ui import explore, lecture_tab
 from olley_ui import readouts as ro
 from olley_ui import state as st
 from olley_ui.plots import (
@@ -136,6 +136,8 @@ class Gui:
     """The full car's sliders (shown with the full car only)."""
     full_note_html: Any = None
     """Says, with the full car, where the roll frequency comes from."""
+    lecture: lecture_tab.LectureGui | None = None
+    """The Lecture tab's widgets (the tour, Your turn, presenter mode)."""
     full_random_html: Any = None
     """The Full car tab's figures per corner on two random tracks (or a hint: choose it)."""
 
@@ -460,6 +462,8 @@ def make_gui(
                 "dashboard restores the setup in a new tab."
             )
         )
+    with tabs.add_tab("Lecture", viser.Icon.SCHOOL):
+        lecture_gui = lecture_tab.make_lecture_gui(gui)
 
     plots = gui.add_panel()
     plots.dock_right()
@@ -538,6 +542,7 @@ def make_gui(
         full_folder=full_folder,
         full_note_html=full_note_html,
         full_random_html=extras["full_random"],
+        lecture=lecture_gui,
     )
     show_road_widgets(handles, setup)
     return handles

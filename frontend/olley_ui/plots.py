@@ -47,6 +47,7 @@ class Marker:
     color: str
     frequencies_hz: tuple[float, ...] = ()
     dash: tuple[float, ...] | None = None
+    width: float = 2.0
 
 
 @dataclass(frozen=True)
@@ -108,7 +109,7 @@ def series_config(
         s = {
             "label": marker_labels[i] if marker_labels else m.label,
             "stroke": m.color,
-            "width": 2.0,
+            "width": m.width,
             "scale": "marker",
             "points": {"show": False},
         }

@@ -556,7 +556,8 @@ def full_car_random_html(
     return (
         f'<div id="olley-full-random" style="{FONT}font-size:12.5px;color:#111827;padding:2px">'
         f'<div style="color:#4b5563;margin-bottom:3px">{html.escape(road_label)}, '
-        f"{html.escape(coherence_label[:1].lower() + coherence_label[1:])}, at {html.escape(fmt_speed(speed_m_s))}; "
+        f"{html.escape(coherence_label[:1].lower() + coherence_label[1:])}, "
+        f"at {html.escape(fmt_speed(speed_m_s))}; "
         "the driver's seat</div>"
         '<div style="display:flex;align-items:baseline;gap:8px;flex-wrap:wrap">'
         "<span>a<sub>w</sub></span>"

@@ -32,6 +32,7 @@ from olley_ui.animation import Animation
 from olley_ui.client import ApiError, ApiRejected, OlleyApi
 from olley_ui.explorer import Explorer
 from olley_ui.health import HEALTH_INTERVAL_S, HealthMonitor
+from olley_ui.lecture_tab import Lecture
 from olley_ui.pipeline import Answer, Pipeline
 from olley_ui.scene import CarScene, RenderMode
 from olley_ui.viser_internals import run_javascript
@@ -107,6 +108,13 @@ class Session:
             get_setup=lambda: self.setup,
             apply=self.apply_design,
             name=f"olley-explore-{client.client_id}",
+        )
+        self.lecture = Lecture(
+            self.gui.lecture,
+            client=client,
+            charts=self.gui.charts,
+            apply_step=self.apply_tour_step,
+            report=self._current_report,
         )
         monitor.add_listener(self._on_health)
         if monitor.up is False:
@@ -267,10 +275,7 @@ class Session:
             )
             setup = self.setup
         layout.show_setup(self.gui, setup)
-        self.gui.preset_html.content = (
-            f'<div style="{ro.FONT}font-size:11.5px;color:#4b5563;padding:0 2px 4px">'
-            f"{html.escape(preset.description)}</div>"
-        )
+        self._say_preset(preset)
         self.worker.submit(setup)
         self.explorer.setup_changed(setup)
 
@@ -284,6 +289,35 @@ class Session:
         layout.show_setup(self.gui, setup)
         self.worker.submit(setup)
         self.explorer.setup_changed(setup)
+
+    def apply_tour_step(self, preset_key: str | None, values: Mapping[str, Any]) -> None:
+        """Set the dashboard up for a step of the Lecture tour: the preset's car (by key), then
+        the step's values by setup path, as one change of the user's (one recompute); the
+        sliders, the pickers and the preset picker show it."""
+        preset = next((p for p in self.presets if p.key == preset_key), None)
+
+        def edit(setup: st.Setup) -> st.Setup:
+            if preset is not None:
+                setup = st.setup_from_half_car(preset.half_car, preset.roll_frequency_hz, setup)
+            return st.set_values(setup, values)
+
+        self._change(edit)
+        layout.show_setup(self.gui, self.setup)
+        if preset is not None:
+            self.gui.preset_dropdown.value = preset.name
+            self._say_preset(preset)
+
+    def _say_preset(self, preset: Preset) -> None:
+        """The preset's description under the preset picker."""
+        self.gui.preset_html.content = (
+            f'<div style="{ro.FONT}font-size:11.5px;color:#4b5563;padding:0 2px 4px">'
+            f"{html.escape(preset.description)}</div>"
+        )
+
+    def _current_report(self) -> Any:
+        """The API's report of the current setup (None while it is being computed)."""
+        answer = self.answer
+        return answer.report if answer is not None and answer.setup == self.setup else None
 
     def _load_lists(self) -> None:
         """The ISO 8608 classes and the presets, from the API (once per tab)."""

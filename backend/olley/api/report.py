@@ -105,18 +105,22 @@ def half_car_frequency_request(body: HalfCarReportRequest) -> HalfCarFrequencyRe
     )
 
 
+def _run(body: HalfCarReportRequest, section: ReportSection) -> dict[str, Any]:
+    """The road, speed and time settings of the report's simulations."""
+    if body.road is None:  # the request refuses the section without a road
+        raise ValueError(f'the "{section}" section needs road')
+    return {
+        "road": body.road,
+        "speed_m_s": body.speed_m_s,
+        "time_step_s": body.simulation.time_step_s,
+        "duration_s": body.simulation.duration_s,
+        "start_distance_m": body.simulation.start_distance_m,
+    }
+
+
 def simulation_request(body: HalfCarReportRequest) -> HalfCarSimulationRequest:
     """The ``/half-car/simulate`` over the report's road."""
-    if body.road is None:  # the request refuses the section without a road
-        raise ValueError('the "simulation" section needs road')
-    return HalfCarSimulationRequest(
-        vehicle=body.vehicle,
-        road=body.road,
-        speed_m_s=body.speed_m_s,
-        time_step_s=body.simulation.time_step_s,
-        duration_s=body.simulation.duration_s,
-        start_distance_m=body.simulation.start_distance_m,
-    )
+    return HalfCarSimulationRequest(vehicle=body.vehicle, **_run(body, "simulation"))
 
 
 def study_values(study_value: float, parameter: str) -> list[float]:
@@ -234,17 +238,11 @@ def full_car_random_request(body: HalfCarReportRequest) -> FullCarRandomRequest:
 def full_car_simulation_request(body: HalfCarReportRequest) -> FullCarSimulationRequest:
     """The ``/full-car/simulate`` over the report's road under the full car's tracks."""
     full = _full_car(body)
-    if body.road is None:  # the request refuses the section without a road
-        raise ValueError('the "full_car_simulation" section needs road')
     return FullCarSimulationRequest(
         vehicle=full.vehicle,
-        road=body.road,
         tracks=full.tracks,
         right_road=full.right_road,
-        speed_m_s=body.speed_m_s,
-        time_step_s=body.simulation.time_step_s,
-        duration_s=body.simulation.duration_s,
-        start_distance_m=body.simulation.start_distance_m,
+        **_run(body, "full_car_simulation"),
     )
 
 

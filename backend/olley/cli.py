@@ -1,7 +1,8 @@
-"""The ``olley`` command: ``olley api``, ``olley ui`` and ``olley serve``.
+"""The ``olley`` command: ``olley api``, ``olley ui``, ``olley serve`` and ``olley lecture``.
 
 ``olley serve`` starts the API and the dashboard as two child processes,
-prints both URLs, and stops both on Ctrl-C (SIGINT) or SIGTERM.
+prints both URLs, and stops both on Ctrl-C (SIGINT) or SIGTERM. ``olley lecture``
+writes the lecture's figures (PNG and CSV) and an ``index.html`` into a directory.
 """
 
 from __future__ import annotations
@@ -115,6 +116,21 @@ def _serve(args: argparse.Namespace) -> int:
     return code
 
 
+def _lecture(args: argparse.Namespace) -> int:
+    from olley.lecture import INDEX_HTML, write_lecture
+
+    start = time.monotonic()
+    entries = write_lecture(args.out)
+    seconds = time.monotonic() - start
+    index = os.path.join(args.out, INDEX_HTML)
+    print(
+        f"olley lecture: wrote {len(entries)} figures (PNG and CSV), the worked examples and "
+        f"{index} in {seconds:.1f} s",
+        flush=True,
+    )
+    return 0
+
+
 def _workers(text: str) -> int:
     value = int(text)
     if not 1 <= value <= 64:
@@ -152,7 +168,7 @@ def build_parser() -> argparse.ArgumentParser:
         description="Olley: tune a car's suspension for ride comfort and road holding.",
     )
     parser.add_argument("--version", action="version", version=f"olley {__version__}")
-    sub = parser.add_subparsers(dest="command", required=True, metavar="{api,ui,serve}")
+    sub = parser.add_subparsers(dest="command", required=True, metavar="{api,ui,serve,lecture}")
 
     api = sub.add_parser("api", help="serve the REST API (docs at /docs)")
     api.add_argument("--host", default=os.environ.get("OLLEY_API_HOST", DEFAULT_HOST))
@@ -191,6 +207,25 @@ def build_parser() -> argparse.ArgumentParser:
     _add_workers_option(serve, "--api-workers")
     _add_render_option(serve)
     serve.set_defaults(func=_serve)
+
+    lecture = sub.add_parser(
+        "lecture",
+        help="write the lecture's figures (PNG and CSV) and an index.html",
+        description="Write every figure of the lecture MECA0525 'Comfort and road holding' that "
+        "Olley computes (road PSD and profile, tire harmonics, comfort criteria, quarter car, "
+        "pitch and bounce, wheelbase filtering), in the lecture's order: a PNG and a CSV of its "
+        "data for each, worked_examples.csv/.json (the lecture's worked examples beside Olley's "
+        "numbers) and index.html, a self-contained page listing them with their sources. The "
+        "files are the same, byte for byte, on every run; nothing is downloaded.",
+    )
+    lecture.add_argument(
+        "--out",
+        default="lecture",
+        metavar="DIR",
+        help="output directory, created if needed; files of the same names are overwritten "
+        "(default: %(default)s)",
+    )
+    lecture.set_defaults(func=_lecture)
     return parser
 
 

@@ -17,7 +17,7 @@ LECTURE_PITCH_BOUNCE: JsonDict = {
     "front_ride_rate_n_per_m": 35_000.0,
     "rear_ride_rate_n_per_m": 38_000.0,
 }
-"""The lecture's pitch-bounce worked example (0.89 Hz and 1.04 Hz; l0 −2.09 m and +0.84 m)."""
+"""The lecture's pitch-bounce worked example (0.89 Hz and 1.04 Hz; l0 −2.095 m and +0.844 m)."""
 
 
 class PitchBounceVehicle(ApiModel):

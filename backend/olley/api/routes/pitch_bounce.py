@@ -29,7 +29,7 @@ def modes(
         Body(
             openapi_examples={
                 "lecture": {
-                    "summary": "Lecture example: 0.89 Hz and 1.04 Hz, l0 −2.09 m and +0.84 m",
+                    "summary": "Lecture example: 0.89 Hz and 1.04 Hz, l0 −2.095 m and +0.844 m",
                     "value": LECTURE_PITCH_BOUNCE,
                 },
                 "lecture-with-roll": {

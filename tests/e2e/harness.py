@@ -2,6 +2,11 @@
 
 Used by the end-to-end tests and by ``benchmarks/bench_dashboard.py``. The browser is Debian's
 Chromium (``/usr/bin/chromium`` or ``$OLLEY_CHROMIUM``), never a downloaded one.
+
+Without Chromium (or Playwright) the browser test modules skip, saying why
+(``skip_module_without_browser``), unless the environment variable ``CI`` is set (``CI=true``):
+in CI the browser tests must run, so they fail instead (the ``stack`` fixture of
+``conftest.py``).
 """
 
 from __future__ import annotations
@@ -31,6 +36,42 @@ CHROMIUM_ARGS = [
     "--no-first-run",
 ]
 VIEWPORT = {"width": 1440, "height": 900}
+
+
+def in_ci() -> bool:
+    """True when the environment variable CI is set to anything but "", 0, false or no."""
+    return os.environ.get("CI", "").strip().lower() not in ("", "0", "false", "no")
+
+
+def _missing() -> str | None:
+    """Why the browser tests cannot run (no Chromium, no Playwright), or None if they can."""
+    if not Path(CHROMIUM).exists():
+        return (
+            f"no Chromium at {CHROMIUM}: install Debian's chromium package "
+            "(apt-get install chromium) or point OLLEY_CHROMIUM at one"
+        )
+    try:
+        import playwright.sync_api  # noqa: F401
+    except ImportError:
+        return (
+            "Playwright for Python is not installed (pip install playwright; no browser download)"
+        )
+    return None
+
+
+MISSING = _missing()
+
+
+def skip_module_without_browser() -> None:
+    """Skip the calling test module, saying why, when the browser is missing outside CI.
+
+    Call it at module level; in CI the module runs and its ``stack`` fixture fails instead.
+    """
+    __tracebackhide__ = True  # the skip is reported at the caller's line
+    if MISSING is not None and not in_ci():
+        import pytest
+
+        pytest.skip(f"browser tests skipped: {MISSING}", allow_module_level=True)
 
 
 def free_port() -> int:
@@ -200,11 +241,12 @@ def text(page: Any, selector: str) -> str:
 
 def node_pose(page: Any, name: str) -> dict[str, Any] | None:
     """Position and orientation of a scene node as the browser holds it."""
-    return page.evaluate(
+    pose: dict[str, Any] | None = page.evaluate(
         "(n) => { const p = window.__viserMutable && window.__viserMutable.nodePoseData[n];"
         " return p ? {position: p.position, wxyz: p.wxyz} : null; }",
         name,
     )
+    return pose
 
 
 def scene_nodes(page: Any) -> list[str]:

@@ -15,7 +15,6 @@ from __future__ import annotations
 
 import os
 import time
-from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
@@ -37,32 +36,7 @@ from tests.e2e import harness as h
 pytestmark = [pytest.mark.e2e, pytest.mark.timeout(180)]
 
 
-def in_ci() -> bool:
-    """True when the environment variable CI is set to anything but "", 0, false or no."""
-    return os.environ.get("CI", "").strip().lower() not in ("", "0", "false", "no")
-
-
-def _missing() -> str | None:
-    if not Path(h.CHROMIUM).exists():
-        return (
-            f"no Chromium at {h.CHROMIUM}: install Debian's chromium package "
-            "(apt-get install chromium) or point OLLEY_CHROMIUM at one"
-        )
-    try:
-        import playwright.sync_api  # noqa: F401
-    except ImportError:
-        return (
-            "Playwright for Python is not installed (pip install playwright; no browser download)"
-        )
-    return None
-
-
-MISSING = _missing()
-if MISSING is not None and not in_ci():
-    pytest.skip(f"browser tests skipped: {MISSING}", allow_module_level=True)
-
-if MISSING is None:
-    from playwright import sync_api
+h.skip_module_without_browser()
 
 ARTIFACT_SCREENSHOT = h.REPO / "tests" / "e2e" / "artifacts" / "dashboard.png"
 README_SCREENSHOT = h.REPO / "docs" / "screenshot.png"
@@ -73,34 +47,6 @@ def screenshot_path() -> Path:
     if os.environ.get("OLLEY_UPDATE_SCREENSHOT") == "1":
         return README_SCREENSHOT
     return ARTIFACT_SCREENSHOT
-
-
-@pytest.fixture(scope="module", autouse=True)
-def _browser_is_there() -> None:
-    """In CI a missing browser is a failure, not a skip (the module skipped above otherwise)."""
-    if MISSING is not None:
-        pytest.fail(f"CI is set and the browser tests cannot run: {MISSING}", pytrace=False)
-
-
-@pytest.fixture(scope="module")
-def stack() -> Iterator[tuple[h.Service, h.Service]]:
-    with h.olley_stack(render="light") as services:
-        yield services
-
-
-@pytest.fixture(scope="module")
-def browser(stack: tuple[h.Service, h.Service]) -> Iterator[Any]:
-    with sync_api.sync_playwright() as p:
-        b = h.launch_browser(p)
-        yield b
-        b.close()
-
-
-@pytest.fixture()
-def page(browser: Any, stack: tuple[h.Service, h.Service]) -> Iterator[Any]:
-    pg = h.open_dashboard(browser, h.ui_url(stack[1]))
-    yield pg
-    pg.close()
 
 
 def _api(stack: tuple[h.Service, h.Service]) -> str:

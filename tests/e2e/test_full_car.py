@@ -14,7 +14,6 @@ from __future__ import annotations
 import math
 import re
 import time
-from collections.abc import Iterator
 from typing import Any
 
 import httpx
@@ -24,34 +23,13 @@ from olley_ui import state as st
 from olley_ui.readouts import fmt_hz
 
 from tests.e2e import harness as h
-from tests.e2e.test_dashboard import MISSING, in_ci
 
 pytestmark = [pytest.mark.e2e, pytest.mark.timeout(180)]
 
-if MISSING is not None and not in_ci():
-    pytest.skip(f"browser tests skipped: {MISSING}", allow_module_level=True)
-
-if MISSING is None:
-    from playwright import sync_api
+h.skip_module_without_browser()
 
 SCREENSHOT = h.REPO / "tests" / "e2e" / "artifacts" / "full_car.png"
 BAR_LABEL = "Front anti-roll bar [kN·m/rad]"
-
-
-@pytest.fixture(scope="module")
-def stack() -> Iterator[tuple[h.Service, h.Service]]:
-    if MISSING is not None:
-        pytest.fail(f"CI is set and the browser tests cannot run: {MISSING}", pytrace=False)
-    with h.olley_stack(render="light") as services:
-        yield services
-
-
-@pytest.fixture(scope="module")
-def browser(stack: tuple[h.Service, h.Service]) -> Iterator[Any]:
-    with sync_api.sync_playwright() as p:
-        b = h.launch_browser(p)
-        yield b
-        b.close()
 
 
 def _modes(stack: tuple[h.Service, h.Service], setup: st.Setup) -> dict[str, Any]:

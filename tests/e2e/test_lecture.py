@@ -14,7 +14,7 @@ Skips without Chromium or Playwright unless ``CI`` is set, as ``test_dashboard.p
 from __future__ import annotations
 
 import time
-from collections.abc import Callable, Iterator
+from collections.abc import Callable
 from typing import Any
 
 import httpx
@@ -27,37 +27,16 @@ from olley_ui import tour
 from olley_ui.readouts import fmt_hz
 
 from tests.e2e import harness as h
-from tests.e2e.test_dashboard import MISSING, in_ci
 
 pytestmark = [pytest.mark.e2e, pytest.mark.timeout(420)]
 
-if MISSING is not None and not in_ci():
-    pytest.skip(f"browser tests skipped: {MISSING}", allow_module_level=True)
-
-if MISSING is None:
-    from playwright import sync_api
+h.skip_module_without_browser()
 
 SCREENSHOT = h.REPO / "tests" / "e2e" / "artifacts" / "lecture.png"
 PRESENTER_SCREENSHOT = SCREENSHOT.with_name("lecture_presenter.png")
 SCREENSHOT_STEP = 6
 """The quarter car: the step with "Your turn"."""
 STEP_TIMEOUT_S = 45.0
-
-
-@pytest.fixture(scope="module")
-def stack() -> Iterator[tuple[h.Service, h.Service]]:
-    if MISSING is not None:
-        pytest.fail(f"CI is set and the browser tests cannot run: {MISSING}", pytrace=False)
-    with h.olley_stack(render="light") as services:
-        yield services
-
-
-@pytest.fixture(scope="module")
-def browser(stack: tuple[h.Service, h.Service]) -> Iterator[Any]:
-    with sync_api.sync_playwright() as p:
-        b = h.launch_browser(p)
-        yield b
-        b.close()
 
 
 def _presets(stack: tuple[h.Service, h.Service]) -> dict[str, Preset]:

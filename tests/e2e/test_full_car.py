@@ -112,6 +112,19 @@ def test_full_car_rolls_on_a_left_bump_and_its_bar_moves_rule_4(
         stiff_hz = fmt_hz(stiff_modes["roll_frequency_hz"])
         assert _wait(page, "#olley-roll-hz", None, stiff_hz) == stiff_hz
 
+        # One change of the full car makes two requests, as the half car's: the report, then
+        # once it rests the later one (the full car's random response), in the API's own log.
+        spec = st.SLIDER_BY_PATH["full.rear_anti_roll_bar_n_m_per_rad"]
+        rear = st.set_value(stiff, spec.path, spec.to_si(spec.step))  # one step up from 0
+        rear_hz = fmt_hz(_modes(stack, rear)["roll_frequency_hz"])  # (before the count)
+        time.sleep(1.5)
+        since = h.log_size(stack[0])
+        h.press_slider(page, spec.gui_label, times=1)
+        assert _wait(page, "#olley-roll-hz", None, rear_hz) == rear_hz
+        time.sleep(1.5)  # the later request is in the log by now
+        one = h.api_requests(stack[0], since)
+        assert one == [("POST", "/api/v1/half-car/report", 200)] * 2, one
+
         # The Full car tab: the driver's a_w on two random tracks (isotropic), the API's.
         page.get_by_role("tab", name="Full car", exact=True).click()
         stiff_left = st.set_value(stiff, "full.tracks", "left")

@@ -399,7 +399,8 @@ def _lecture_pitch_bounce() -> Preset:
         key="lecture-pitch-bounce",
         name="Lecture pitch-bounce car (2120 kg, 35/38 kN/m)",
         description="The lecture's pitch-bounce worked example: D1 34.43, D2 6.83, D3 39.26; "
-        "0.89 Hz and 1.04 Hz; oscillation centres −2.095 m and +0.844 m; completed into a half car.",
+        "0.89 Hz and 1.04 Hz; oscillation centres −2.095 m and +0.844 m; completed into a half "
+        "car.",
         quarter_car=_front_corner(car),
         half_car=car,
         pitch_bounce=PitchBounceVehicle.model_validate(LECTURE_PITCH_BOUNCE),

@@ -77,7 +77,7 @@ class QuarterCarFrequencyRequest(FrequencyGrid):
         json_schema_extra={
             "examples": [
                 {
-                    "vehicle": {**LECTURE_QUARTER_CAR, "damping_n_s_per_m": 7500.0},
+                    "vehicle": {**LECTURE_QUARTER_CAR, "damping_n_s_per_m": 7580.0},
                     "f_min_hz": 0.1,
                     "f_max_hz": 30.0,
                     "points": 400,

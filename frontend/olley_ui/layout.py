@@ -86,6 +86,13 @@ STUDY_HINT_HTML = (
 )
 
 
+TIME_LABELS: Final[tuple[str, ...]] = (
+    "road under front wheel",
+    "body bounce (CG)",
+    "front wheel",
+    "rear wheel",
+)
+"""The Time chart's curves with the half car (the full car relabels them)."""
 FULL_CAR_HINT_HTML = (
     f'<div style="{ro.FONT}font-size:12px;color:#6b7280">Choose the full car (Vehicle tab, '
     "Model) to see its roll: the in-phase and anti-phase responses, and the figures of each "
@@ -282,10 +289,10 @@ def _chart_specs() -> dict[str, tuple[str, PlotSpec, int]]:
                 log_x=False,
                 x_label="time [s]",
                 curves=(
-                    Curve("road under front wheel", "#6b7280", width=1.5, dash=(4, 3)),
-                    Curve("body bounce (CG)", BOUNCE_ONLY_COLOR),
-                    Curve("front wheel", FRONT_COLOR, width=1.5),
-                    Curve("rear wheel", REAR_COLOR, width=1.5),
+                    Curve(TIME_LABELS[0], "#6b7280", width=1.5, dash=(4, 3)),
+                    Curve(TIME_LABELS[1], BOUNCE_ONLY_COLOR),
+                    Curve(TIME_LABELS[2], FRONT_COLOR, width=1.5),
+                    Curve(TIME_LABELS[3], REAR_COLOR, width=1.5),
                 ),
                 markers=(Marker("front lift-off", "#111827", dash=(3, 3)),),
             ),

@@ -18,7 +18,7 @@ from olley_shared.schemas.road import Iso8608ClassOut
 
 from olley_ui import readouts as ro
 from olley_ui import state as st
-from olley_ui.layout import CURVE_KINDS, FULL_CAR_HINT_HTML, STUDY_HINT_HTML, Gui
+from olley_ui.layout import CURVE_KINDS, FULL_CAR_HINT_HTML, STUDY_HINT_HTML, TIME_LABELS, Gui
 from olley_ui.pipeline import Answer
 
 STUDY_UNITS: dict[str, tuple[str, float]] = {
@@ -258,6 +258,13 @@ def draw_full_car(gui: Gui, answer: Answer) -> None:
         )
 
 
+def lift_off_starts(time_s: Sequence[float], lift_off: Sequence[bool]) -> list[float]:
+    """The sample times at which each lift-off of a tire begins."""
+    return [
+        time_s[i] for i in range(len(lift_off)) if lift_off[i] and (i == 0 or not lift_off[i - 1])
+    ]
+
+
 def draw_time(gui: Gui, answer: Answer) -> None:
     """The time response that the animation plays, and the run's extremes."""
     full = answer.report.full_car_simulation
@@ -267,10 +274,7 @@ def draw_time(gui: Gui, answer: Answer) -> None:
     sim = answer.report.simulation
     if sim is None:
         return
-    lift = sim.front_lift_off
-    starts = [  # where each front lift-off begins (the first: the API's exact time)
-        sim.time_s[i] for i in range(len(lift)) if lift[i] and (i == 0 or not lift[i - 1])
-    ]
+    starts = lift_off_starts(sim.time_s, sim.front_lift_off)  # (the first: the API's exact time)
     if sim.front_lift_off_time_s is not None and starts:
         starts[0] = sim.front_lift_off_time_s
     gui.charts["time"].update(
@@ -293,21 +297,16 @@ def draw_time(gui: Gui, answer: Answer) -> None:
     gui.time_html.content = ro.extremes_html(sim)
 
 
-TIME_LABELS = ("road under front wheel", "body bounce (CG)", "front wheel", "rear wheel")
-"""The Time chart's curves with the half car (its spec's labels)."""
-
-
 def _draw_full_time(gui: Gui, answer: Answer, sim: Any) -> None:
     """The full car's run (a ``FullCarSimulationResponse``): the road under the front wheels
     of its track, the bounce, the roll as the motion of a side at half the front track, and
     the front wheels."""
     tracks = sim.tracks
-    lift = [
-        sim.time_s[i]
+    lift = sorted(
+        t
         for c in ("front_left", "front_right")
-        for i, flag in enumerate(getattr(sim, f"{c}_lift_off"))
-        if flag and (i == 0 or not getattr(sim, f"{c}_lift_off")[i - 1])
-    ]
+        for t in lift_off_starts(sim.time_s, getattr(sim, f"{c}_lift_off"))
+    )
     half_track = 0.5 * answer.setup.full.front_track_m
     road = "both tracks" if tracks == "both" else f"{tracks} wheels"
     gui.charts["time"].update(
@@ -318,7 +317,7 @@ def _draw_full_time(gui: Gui, answer: Answer, sim: Any) -> None:
             1000.0 * half_track * np.asarray(sim.roll_rad),
             1000.0 * np.asarray(sim.front_left_wheel_m),
         ],
-        [sorted(lift)],
+        [lift],
         x_range=(0.0, sim.time_s[-1]),
         curve_labels=[
             f"road under the front ({road})",

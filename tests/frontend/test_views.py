@@ -168,3 +168,9 @@ def test_the_full_car_tab_draws_the_full_cars_curves_and_corners(http: TestClien
     half = _gui()
     views.draw_full_car(half, dataclasses.replace(answer, setup=st.Setup()))
     assert half.full_random_html.content == layout.FULL_CAR_HINT_HTML
+
+
+def test_each_lift_off_is_marked_where_it_begins() -> None:
+    flags = [True, True, False, True, False, False, True]
+    assert views.lift_off_starts([0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6], flags) == [0.0, 0.3, 0.6]
+    assert views.lift_off_starts([0.0, 0.1], [False, False]) == []

@@ -3,7 +3,7 @@
 The values are the shared presets' (:data:`olley_shared.schemas.quarter_car.LECTURE_QUARTER_CAR`,
 :data:`olley_shared.schemas.pitch_bounce.LECTURE_PITCH_BOUNCE`,
 :data:`olley_shared.schemas.half_car.LECTURE_HALF_CAR`), read through the shared schemas so that
-they are validated once, the same way the API reads them.
+they are validated once and converted by the API's own conversions (:mod:`olley.api.convert`).
 
 References
 ----------
@@ -14,12 +14,15 @@ m_us = 181 kg, k_s = 88 kN/m, k_tr = 704 kN/m, "COMBINED") and the pitch-bounce 
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 from olley_shared.schemas.half_car import LECTURE_HALF_CAR, HalfCarVehicle
 from olley_shared.schemas.pitch_bounce import LECTURE_PITCH_BOUNCE
 from olley_shared.schemas.pitch_bounce import PitchBounceVehicle as PitchBounceSchema
 from olley_shared.schemas.quarter_car import LECTURE_QUARTER_CAR, QuarterCarVehicle
 
-from olley.physics.half_car import Axle, HalfCar
+from olley.api import convert
+from olley.physics.half_car import HalfCar
 from olley.physics.pitch_bounce import PitchBounceVehicle
 from olley.physics.quarter_car import QuarterCar
 from olley.physics.sdof import damping_for_ratio_n_s_per_m
@@ -47,18 +50,11 @@ def lecture_quarter_car(damping_ratio: float = 0.0) -> QuarterCar:
     ----------
     Lecture MECA0525, quarter-car exercise ("COMBINED" values of Wong's example).
     """
-    vehicle = QuarterCarVehicle.model_validate(LECTURE_QUARTER_CAR)
+    car = convert.quarter_car(QuarterCarVehicle.model_validate(LECTURE_QUARTER_CAR))
     damping = damping_for_ratio_n_s_per_m(
-        damping_ratio, vehicle.spring_rate_n_per_m, vehicle.sprung_mass_kg
+        damping_ratio, car.spring_rate_n_per_m, car.sprung_mass_kg
     )
-    return QuarterCar(
-        sprung_mass_kg=vehicle.sprung_mass_kg,
-        unsprung_mass_kg=vehicle.unsprung_mass_kg,
-        spring_rate_n_per_m=vehicle.spring_rate_n_per_m,
-        tire_rate_n_per_m=vehicle.tire_rate_n_per_m,
-        damping_n_s_per_m=damping,
-        tire_damping_n_s_per_m=vehicle.tire_damping_n_s_per_m,
-    )
+    return replace(car, damping_n_s_per_m=damping)
 
 
 def lecture_pitch_bounce() -> PitchBounceVehicle:
@@ -68,15 +64,7 @@ def lecture_pitch_bounce() -> PitchBounceVehicle:
     ----------
     Lecture MECA0525, pitch-bounce exercise; Wong, *Theory of Ground Vehicles*, Fig 7.7.
     """
-    vehicle = PitchBounceSchema.model_validate(LECTURE_PITCH_BOUNCE)
-    return PitchBounceVehicle(
-        sprung_mass_kg=vehicle.sprung_mass_kg,
-        pitch_radius_of_gyration_m=vehicle.pitch_radius_of_gyration_m,
-        front_axle_to_cg_m=vehicle.front_axle_to_cg_m,
-        rear_axle_to_cg_m=vehicle.rear_axle_to_cg_m,
-        front_ride_rate_n_per_m=vehicle.front_ride_rate_n_per_m,
-        rear_ride_rate_n_per_m=vehicle.rear_ride_rate_n_per_m,
-    )
+    return convert.pitch_bounce_vehicle(PitchBounceSchema.model_validate(LECTURE_PITCH_BOUNCE))
 
 
 def lecture_half_car() -> HalfCar:
@@ -90,22 +78,4 @@ def lecture_half_car() -> HalfCar:
     ----------
     Lecture MECA0525, pitch-bounce exercise and the bump of Gillespie Fig 5.35.
     """
-    vehicle = HalfCarVehicle.model_validate(LECTURE_HALF_CAR)
-    front, rear = (
-        Axle(
-            unsprung_mass_kg=axle.unsprung_mass_kg,
-            spring_rate_n_per_m=axle.spring_rate_n_per_m,
-            damping_n_s_per_m=axle.damping_n_s_per_m,
-            tire_rate_n_per_m=axle.tire_rate_n_per_m,
-            tire_damping_n_s_per_m=axle.tire_damping_n_s_per_m,
-        )
-        for axle in (vehicle.front, vehicle.rear)
-    )
-    return HalfCar(
-        sprung_mass_kg=vehicle.sprung_mass_kg,
-        pitch_radius_of_gyration_m=vehicle.pitch_radius_of_gyration_m,
-        front_axle_to_cg_m=vehicle.front_axle_to_cg_m,
-        rear_axle_to_cg_m=vehicle.rear_axle_to_cg_m,
-        front=front,
-        rear=rear,
-    )
+    return convert.half_car(HalfCarVehicle.model_validate(LECTURE_HALF_CAR))

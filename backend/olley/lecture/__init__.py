@@ -212,20 +212,19 @@ def write_lecture(
         entries = [
             _write_figure(number, figure, out) for number, figure in enumerate(figures, start=1)
         ]
-    _write_text(out / WORKED_CSV, _csv_text(WORKED_CSV_HEADERS, worked_csv_rows()))
-    _write_text(
-        out / WORKED_JSON,
-        json.dumps(worked_examples_json(), indent=2, ensure_ascii=False) + "\n",
+    quarter_car, pitch_bounce, rules = (
+        quarter_car_values(),
+        pitch_bounce_values(),
+        olley_rule_verdicts(),
     )
     _write_text(
+        out / WORKED_CSV,
+        _csv_text(WORKED_CSV_HEADERS, worked_csv_rows((*quarter_car, *pitch_bounce))),
+    )
+    worked = worked_examples_json(quarter_car, pitch_bounce, rules)
+    _write_text(out / WORKED_JSON, json.dumps(worked, indent=2, ensure_ascii=False) + "\n")
+    _write_text(
         out / INDEX_HTML,
-        render_index(
-            entries,
-            quarter_car_values(),
-            pitch_bounce_values(),
-            olley_rule_verdicts(),
-            WORKED_CSV,
-            WORKED_JSON,
-        ),
+        render_index(entries, quarter_car, pitch_bounce, rules, WORKED_CSV, WORKED_JSON),
     )
     return entries

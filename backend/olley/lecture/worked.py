@@ -19,6 +19,7 @@ hop frequencies', "Approximate body and wheel hop frequencies"; pitch and bounce
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import asdict, dataclass
 from decimal import Decimal
 
@@ -332,23 +333,28 @@ def olley_rule_verdicts() -> tuple[RuleVerdict, ...]:
     )
 
 
-def worked_examples_json() -> dict[str, object]:
-    """Every worked example as one JSON-ready dictionary (the vehicles, values, rules)."""
+def worked_examples_json(
+    quarter_car: Sequence[WorkedValue],
+    pitch_bounce: Sequence[WorkedValue],
+    rules: Sequence[RuleVerdict],
+) -> dict[str, object]:
+    """Every worked example as one JSON-ready dictionary: the vehicles, and the values of
+    :func:`quarter_car_values`, :func:`pitch_bounce_values` and :func:`olley_rule_verdicts`."""
     balance = ride_frequency_balance(lecture_pitch_bounce())
     return {
         "quarter_car": {
             "vehicle": asdict(lecture_quarter_car()),
-            "values": [_row(v) for v in quarter_car_values()],
+            "values": [_row(v) for v in quarter_car],
         },
         "pitch_bounce": {
             "vehicle": asdict(lecture_pitch_bounce()),
-            "values": [_row(v) for v in pitch_bounce_values()],
+            "values": [_row(v) for v in pitch_bounce],
             "characteristic_equation": CHARACTERISTIC_EQUATION_NOTE,
         },
         "olley_rules": {
             "vehicle": "pitch-bounce exercise car",
             "ride_frequency_balance": asdict(balance),
-            "rules": [asdict(verdict) for verdict in olley_rule_verdicts()],
+            "rules": [asdict(verdict) for verdict in rules],
         },
     }
 
@@ -373,10 +379,11 @@ WORKED_CSV_HEADERS = (
 """Headers of ``worked_examples.csv``: the values of both examples, one per row."""
 
 
-def worked_csv_rows() -> list[list[str]]:
-    """The rows of ``worked_examples.csv`` (strings, full precision for Olley's values)."""
+def worked_csv_rows(values: Sequence[WorkedValue]) -> list[list[str]]:
+    """The rows of ``worked_examples.csv`` of ``values`` (strings, full precision for Olley's
+    values)."""
     rows: list[list[str]] = []
-    for value in (*quarter_car_values(), *pitch_bounce_values()):
+    for value in values:
         rows.append(
             [
                 value.example,

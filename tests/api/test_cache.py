@@ -56,6 +56,9 @@ def test_the_key_is_the_path_the_body_and_the_media_type() -> None:
         assert modes.headers["x-olley-cache"] == "miss"
         again = client.post(FREQUENCY, json=BODY, headers={"Accept": "text/csv"})
         assert again.headers["x-olley-cache"] == "hit" and again.content == csv.content
+        # The key is a 32-byte digest, whatever the body's size: the bound counts answers, and a
+        # large request with a small answer must not hold its body in memory.
+        assert {len(key) for key in _cache(client)._answers} == {32}
 
 
 def test_refusals_and_sweeps_are_not_kept() -> None:

@@ -12,6 +12,7 @@ A cached answer carries ``X-Olley-Cache: hit`` (a computed one ``miss``), for sc
 
 from __future__ import annotations
 
+import hashlib
 from collections import OrderedDict
 from dataclasses import dataclass
 
@@ -34,6 +35,22 @@ class _Answer:
     @property
     def size(self) -> int:
         return len(self.body) + sum(len(k) + len(v) for k, v in self.headers)
+
+
+def _key(scope: Scope, body: list[bytes]) -> bytes:
+    """The digest of what an answer depends on: the path, :data:`KEY_HEADERS` and the body.
+
+    A digest, not the bytes themselves: a request may be far larger than its answer (a sampled
+    road of 10⁴ points, classified in a few numbers), and the cache's bound counts answers.
+    """
+    headers = dict(scope.get("headers", ()))
+    digest = hashlib.blake2b(digest_size=32)
+    for part in (str(scope["path"]).encode(), *(headers.get(h, b"") for h in KEY_HEADERS)):
+        digest.update(len(part).to_bytes(8, "little"))
+        digest.update(part)
+    for chunk in body:
+        digest.update(chunk)
+    return digest.digest()
 
 
 class ResponseCacheMiddleware:
@@ -94,10 +111,7 @@ class ResponseCacheMiddleware:
             chunks.append(message.get("body", b""))
             if not message.get("more_body", False):
                 break
-        headers = dict(scope.get("headers", ()))
-        key = b"\0".join(
-            [str(scope["path"]).encode(), *(headers.get(h, b"") for h in KEY_HEADERS), *chunks]
-        )
+        key = _key(scope, chunks)
         cached = self._answers.get(key)
         if cached is not None:
             self._answers.move_to_end(key)

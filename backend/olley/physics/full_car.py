@@ -573,7 +573,8 @@ def static_corner_loads_n(car: FullCar, gravity_m_s2: float = GRAVITY_M_S2) -> F
     length = car.wheelbase_m
     front = car.sprung_mass_kg * car.rear_axle_to_cg_m / length / 2 + car.front.unsprung_mass_kg
     rear = car.sprung_mass_kg * car.front_axle_to_cg_m / length / 2 + car.rear.unsprung_mass_kg
-    return np.array([front, front, rear, rear]) * gravity_m_s2
+    loads_kg: FloatArray = np.array([front, front, rear, rear], dtype=np.float64)
+    return loads_kg * gravity_m_s2
 
 
 InputKind = FullCarInputs

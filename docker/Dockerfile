@@ -10,12 +10,18 @@ ENV PYTHONDONTWRITEBYTECODE=1 \
 
 WORKDIR /app
 
-# The package (API, physics core, shared schemas, dashboard); no test extras.
+# The locked dependencies first (exact versions, sha256 hashes checked, the build backend
+# included; no test extras), in a layer of their own that a code change does not rebuild.
+COPY requirements.lock ./
+RUN pip install --no-cache-dir --require-hashes -r requirements.lock
+
+# Then the package itself (API, physics core, shared schemas, dashboard), built with the locked
+# setuptools and nothing fetched beside it.
 COPY pyproject.toml README.md ./
 COPY backend ./backend
 COPY shared ./shared
 COPY frontend ./frontend
-RUN pip install --no-cache-dir . \
+RUN pip install --no-cache-dir --no-deps --no-build-isolation . \
     && groupadd --gid 10001 olley \
     && useradd --create-home --uid 10001 --gid 10001 --shell /usr/sbin/nologin olley
 

@@ -7,17 +7,25 @@ here. hadolint (in ``make test``) lints the Dockerfile itself.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import re
 import shlex
+import shutil
+import subprocess
+import sys
+import time
 from pathlib import Path
 from typing import Any
 from urllib.parse import urlparse
 
+import httpx
 import pytest
 import yaml
 from olley.api.main import create_app
 from olley.cli import DEFAULT_API_PORT, DEFAULT_UI_PORT, build_parser
+
+from tests.e2e.harness import free_port
 
 DOCKER = Path(__file__).resolve().parents[1] / "docker"
 
@@ -136,3 +144,71 @@ def test_compose_ui_command_and_ports(compose: dict[str, Any]) -> None:
     assert api_url.hostname == "api" and api_url.port == api_args.port
     [(port, _)] = _health_ports(ui["healthcheck"]["test"])
     assert port == args.port
+
+
+def _pip_installs() -> list[list[str]]:
+    """The ``pip install`` commands of the Dockerfile's RUN instructions, in order."""
+    commands = []
+    for keyword, rest in _instructions():
+        if keyword == "RUN":
+            for part in rest.split("&&"):
+                words = shlex.split(part)
+                if words[:2] == ["pip", "install"]:
+                    commands.append(words)
+    return commands
+
+
+def test_the_image_installs_the_lock_with_hashes_then_the_package_alone() -> None:
+    locked, package = _pip_installs()
+    assert "--require-hashes" in locked and locked[-2:] == ["-r", "requirements.lock"]
+    # The package without dependencies of its own and without an unpinned build environment.
+    assert {"--no-deps", "--no-build-isolation"} <= set(package) and package[-1] == "."
+    copies = [rest.split() for key, rest in _instructions() if key == "COPY"]
+    assert copies[0] == ["requirements.lock", "./"]  # its own layer, before the code
+
+
+@pytest.mark.slow
+def test_the_images_install_steps_give_a_working_olley(tmp_path: Path) -> None:
+    """Without a Docker engine: the Dockerfile's COPY and pip steps replayed in a fresh venv (the
+    same Python minor version as the image's base, on this machine), then `olley serve` answers
+    the image's health check and the dashboard's page."""
+    repo = DOCKER.parent
+    context = tmp_path / "app"
+    context.mkdir()
+    for sources_and_dest in [rest.split() for key, rest in _instructions() if key == "COPY"]:
+        *sources, dest = sources_and_dest
+        for source in sources:
+            target = context / dest / Path(source).name if dest.endswith("/") else context / dest
+            if (repo / source).is_dir():
+                shutil.copytree(repo / source, target, ignore=shutil.ignore_patterns("__pycache__"))
+            else:
+                shutil.copy(repo / source, target)
+    venv = tmp_path / "venv"
+    subprocess.run([sys.executable, "-m", "venv", str(venv)], check=True, timeout=120)
+    python = str(venv / "bin" / "python")
+    for command in _pip_installs():
+        args = [word for word in command[2:] if word != "--no-cache-dir"]
+        subprocess.run(
+            [python, "-m", "pip", "install", "--quiet", *args],
+            cwd=context, check=True, timeout=900, capture_output=True,
+        )  # fmt: skip
+    shutil.rmtree(context / "backend")  # the installed package, not the copied sources, serves
+    api_port, ui_port = free_port(), free_port()
+    serve = subprocess.Popen(
+        [str(venv / "bin" / "olley"), "serve", "--api-port", str(api_port), "--ui-port",
+         str(ui_port)],
+        cwd=tmp_path, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+    )  # fmt: skip
+    try:
+        deadline = time.monotonic() + 90
+        urls = [f"http://127.0.0.1:{api_port}/api/v1/health", f"http://127.0.0.1:{ui_port}/"]
+        answered: dict[str, int] = {}
+        while time.monotonic() < deadline and len(answered) < len(urls):
+            for url in set(urls) - set(answered):
+                with contextlib.suppress(httpx.HTTPError):
+                    answered[url] = httpx.get(url, timeout=2).status_code
+            time.sleep(0.5)
+        assert answered == dict.fromkeys(urls, 200)
+    finally:
+        serve.terminate()
+        serve.wait(timeout=30)

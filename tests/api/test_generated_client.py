@@ -23,9 +23,12 @@ from olley_shared.schemas.half_car import LECTURE_HALF_CAR
 from tests.api.conftest import TestClient
 
 GENERATOR = Path(sys.executable).parent / "openapi-python-client"
-pytestmark = pytest.mark.skipif(
-    not GENERATOR.exists(), reason="openapi-python-client is not installed (a test extra)"
-)
+pytestmark = [
+    pytest.mark.slow,  # generating the client takes a few seconds
+    pytest.mark.skipif(
+        not GENERATOR.exists(), reason="openapi-python-client is not installed (a test extra)"
+    ),
+]
 
 
 @pytest.fixture(scope="module")

@@ -16,6 +16,7 @@ from __future__ import annotations
 import tempfile
 import warnings
 
+import pytest
 import schemathesis
 from hypothesis import HealthCheck, settings
 from olley.api.config import Settings
@@ -27,6 +28,8 @@ with warnings.catch_warnings():
     # background sweeps in the API's own process, in a directory of their own
     _settings = Settings(sweep_engine="local", jobs_dir=tempfile.mkdtemp(prefix="olley-jobs-"))
     schema = schemathesis.openapi.from_asgi("/api/v1/openapi.json", create_app(_settings))
+
+pytestmark = pytest.mark.slow  # up to 25 examples of each of 33 operations: about 90 s
 
 
 @schema.parametrize()

@@ -14,6 +14,8 @@ import pytest
 
 from tests.e2e import harness as h
 
+pytestmark = pytest.mark.slow  # each test runs pytest in a subprocess: about 3 s
+
 
 def _run(ci: str | None) -> subprocess.CompletedProcess[str]:
     env = {k: v for k, v in os.environ.items() if k != "CI"}

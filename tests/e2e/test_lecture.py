@@ -28,7 +28,7 @@ from olley_ui.readouts import fmt_hz
 
 from tests.e2e import harness as h
 
-pytestmark = [pytest.mark.e2e, pytest.mark.timeout(420)]
+pytestmark = [pytest.mark.e2e, pytest.mark.slow, pytest.mark.timeout(420)]
 
 h.skip_module_without_browser()
 

@@ -13,6 +13,7 @@ import time
 import uuid
 
 import msgspec
+import pytest
 import viser
 from olley_ui.viser_internals import run_javascript
 from websockets.sync.client import connect
@@ -47,6 +48,7 @@ def _frames(url: str, stop_after_s: float) -> bytes:
     return got
 
 
+@pytest.mark.slow  # a real viser server and a websocket client: about 4 s
 def test_javascript_reaches_the_one_client_it_is_for() -> None:
     port = free_port()
     server = viser.ViserServer(host="127.0.0.1", port=port, verbose=False)

@@ -441,6 +441,7 @@ def _reference_drive(left: Profile, right: Profile, speed: float, step: float) -
     return result
 
 
+@pytest.mark.slow
 def test_a_left_bump_against_solve_ivp_on_the_continuous_road() -> None:
     """The left-only run at 20 ms samples against :func:`_reference_drive` with the bump under the
     left wheels: within 1e-6 of each signal's peak at every sample."""
@@ -451,6 +452,7 @@ def test_a_left_bump_against_solve_ivp_on_the_continuous_road() -> None:
         assert np.max(np.abs(got.signals[name] - expected)) <= 1e-6 * np.max(np.abs(expected))
 
 
+@pytest.mark.slow
 def test_a_road_per_track_against_solve_ivp() -> None:
     """A bump under the left wheels and a pothole under the right ones, each its own road: at
     20 ms samples within 1e-6 of each signal's peak of :func:`_reference_drive`; the same road on

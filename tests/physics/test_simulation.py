@@ -248,6 +248,7 @@ def test_the_answer_does_not_depend_on_the_time_step(case: str) -> None:
                 assert got == pytest.approx(fine, abs=5e-3 * span), (name, field)
 
 
+@pytest.mark.slow
 def test_a_step_has_a_finite_tire_force_peak_whatever_the_time_step() -> None:
     # Issue 10, defect 2: with tire damping, a zero-length step's road velocity is an impulse
     # (the peak grew with 1/h: 18.6, 24.9, 32.5 kN at 5, 1, 0.5 ms). A step rises over a
@@ -349,6 +350,7 @@ def test_starts_in_equilibrium_on_a_raised_road() -> None:
     np.testing.assert_allclose(sim.front_tire_force_n, 0.0, rtol=0, atol=1e-6)
 
 
+@pytest.mark.slow
 def test_lift_off_flags_and_time_follow_the_continuous_road() -> None:
     front_static, rear_static = static_axle_loads_n(CAR)
     # A 0.2 m bump only 0.5 m long at 30 m/s (108 km/h) hits the wheels at 60 Hz, far above wheel
@@ -385,6 +387,7 @@ def test_lift_off_flags_and_time_follow_the_continuous_road() -> None:
     assert np.max(np.abs(small.front_tire_force_n)) < 0.2 * front_static
 
 
+@pytest.mark.slow
 def test_extremes_are_those_of_the_continuous_response() -> None:
     # Samples 50 ms apart (4.5 per period of the ~11 Hz wheel hop) miss the peaks; the extremes,
     # found between them, match the reference on a 20 µs grid within 0.5 % of each signal's

@@ -224,8 +224,8 @@ def _time_us(function: Callable[[], object], number: int = 200, repeat: int = 7)
 
 def breakdown() -> list[tuple[str, float]]:
     """Where one request's time goes, in process [µs per request]."""
-    from olley.api import convert
     from olley.api.responses import json_bytes
+    from olley.api.services import convert
     from olley.physics.quarter_car import quarter_car_response
     from olley_shared.schemas.quarter_car import (
         QuarterCarFrequencyRequest,

@@ -4,7 +4,7 @@ Run by hand (not a test)::
 
     .venv/bin/python benchmarks/bench_report.py [--rounds 7] [--number 20]
 
-It times ``olley.api.report.report_answer`` and the JSON encoding of its answer (what the API
+It times ``olley.api.services.report.report`` and the JSON encoding of its answer (what the API
 does for ``POST /half-car/report`` once the request is parsed) for the dashboard's default setup:
 the sections of a slider change (``olley_ui.state.SLIDER_SECTIONS``), then the later request's,
 with the half car and with the full car, then each section alone. The cases alternate within
@@ -25,15 +25,16 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from olley.api.report import report_answer
 from olley.api.responses import json_bytes
+from olley.api.services.report import report
 from olley_shared.schemas.report import HalfCarReportRequest
+from olley_shared.vocabulary import MAX_SIMULATION_SAMPLES
 from olley_ui import state as st
 
 
 def _case(request: HalfCarReportRequest) -> Callable[[], int]:
     def run() -> int:
-        return len(json_bytes(report_answer(request)))
+        return len(json_bytes(report(request, MAX_SIMULATION_SAMPLES)))
 
     return run
 

@@ -131,8 +131,8 @@ def _run(tree: Path, mode: str) -> dict[str, float]:
 def _job(designs_per_side: int) -> dict[str, float]:
     import numpy as np
     from fastapi.testclient import TestClient
-    from olley.api import jobs
     from olley.api.config import Settings
+    from olley.api.jobs import runner as jobs
     from olley.api.main import create_app
 
     with tempfile.TemporaryDirectory() as directory:

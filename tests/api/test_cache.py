@@ -1,14 +1,14 @@
-"""The response cache (``olley.api.cache``): a repeated POST is answered from memory with the very
-bytes of the computed answer; what its answer depends on (path, body, Accept) is its key; sweeps
-and refusals are never kept; the least recently used answer goes first."""
+"""The response cache (``olley.api.middleware.cache``): a repeated POST is answered from memory
+with the very bytes of the computed answer; what its answer depends on (path, body, Accept) is
+its key; sweeps and refusals are never kept; the least recently used answer goes first."""
 
 from __future__ import annotations
 
 from typing import Any
 
-from olley.api.cache import ResponseCacheMiddleware
 from olley.api.config import Settings
 from olley.api.main import create_app
+from olley.api.middleware.cache import ResponseCacheMiddleware
 from olley_shared.schemas.quarter_car import LECTURE_QUARTER_CAR
 
 from tests.api.conftest import TestClient

@@ -17,8 +17,8 @@ from typing import Any
 import olley_shared.schemas as schemas_package
 import pytest
 from olley.api.config import Settings
-from olley.api.errors import _UNIT_SUFFIXES, _unit
 from olley.api.main import create_app
+from olley.api.middleware.errors import _UNIT_SUFFIXES, _unit
 from olley_shared.schemas.common import ErrorResponse
 from olley_shared.schemas.half_car import LECTURE_HALF_CAR
 from olley_shared.schemas.pitch_bounce import LECTURE_PITCH_BOUNCE

@@ -9,9 +9,9 @@ from typing import Any
 
 import numpy as np
 import pytest
-from olley.api import convert
 from olley.api.config import Settings
 from olley.api.main import create_app
+from olley.api.services import convert
 from olley.physics.grid import frequency_grid
 from olley.physics.half_car import half_car_equivalents, half_car_response
 from olley.physics.roads import CosineBump

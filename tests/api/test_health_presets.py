@@ -8,8 +8,8 @@ from typing import Any
 import numpy as np
 import pytest
 from olley import __version__
-from olley.api import convert
-from olley.api.presets import PRESETS, preset
+from olley.api.services import convert
+from olley.api.services.presets import PRESETS, preset
 from olley.physics.half_car import effective_ride_rate_n_per_m, half_car_modes
 from olley.physics.quarter_car import quarter_car_modes
 from olley_shared.schemas.presets import Preset, PresetsResponse

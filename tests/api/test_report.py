@@ -7,9 +7,9 @@ import json
 from typing import Any
 
 import pytest
-from olley.api import report as r
 from olley.api.config import Settings
 from olley.api.main import create_app
+from olley.api.services import report as r
 from olley_shared.schemas.full_car import LECTURE_FULL_CAR
 from olley_shared.schemas.half_car import LECTURE_HALF_CAR, HalfCarEquivalentsResponse
 from olley_shared.schemas.quarter_car import QuarterCarModesResponse
@@ -77,7 +77,7 @@ def test_every_section_is_its_single_endpoints_answer(
     client: TestClient, report: dict[str, Any]
 ) -> None:
     # The single endpoints asked the questions that the report's input implies (the builders of
-    # olley.api.report, e.g. the quarter cars from /half-car/equivalents): the same JSON.
+    # olley.api.services.report, e.g. the quarter cars from /half-car/equivalents): the same JSON.
     body = HalfCarReportRequest.model_validate(BODY)
     assert report["refused"] == []
     eq = post_ok(client, "/api/v1/half-car/equivalents", BODY["vehicle"])

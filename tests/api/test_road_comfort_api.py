@@ -10,9 +10,9 @@ from typing import Any
 import numpy as np
 import pytest
 from fastapi.testclient import TestClient
-from olley.api.answers import ride_limiting_message
 from olley.api.config import Settings
 from olley.api.main import create_app
+from olley.api.services.random_answers import ride_limiting_message
 from olley.physics.comfort import weighting_gain
 from olley.physics.half_car import Axle, HalfCar
 from olley.physics.quarter_car import QuarterCar

@@ -17,11 +17,11 @@ from typing import Any
 
 import numpy as np
 import pytest
-from olley.api import jobs
-from olley.api import sweeps as api_sweeps
 from olley.api.config import Settings
-from olley.api.engine import DaskEngine
+from olley.api.jobs import runner as jobs
+from olley.api.jobs.engine import DaskEngine
 from olley.api.main import create_app
+from olley.api.services import sweeps as api_sweeps
 from olley.physics import sweeps as core_sweeps
 from olley_shared.schemas.sweep import QuarterCarSweepRequest
 from olley_shared.vocabulary import MAX_BACKGROUND_DESIGNS, QUARTER_CAR_FIGURES

@@ -18,7 +18,7 @@ from typing import Any
 
 import httpx
 import pytest
-from olley.api.report import full_car_simulation_request
+from olley.api.services.report import full_car_simulation_request
 from olley_ui import state as st
 from olley_ui.readouts import fmt_hz
 

@@ -12,8 +12,8 @@ from typing import Any
 import numpy as np
 import pytest
 from fastapi.testclient import TestClient
-from olley.api import report
 from olley.api.main import create_app
+from olley.api.services import report
 from olley_shared.schemas.report import FULL_CAR_SECTIONS
 from olley_ui import geometry as geo
 from olley_ui import layout, views

@@ -21,7 +21,7 @@ from typing import Any
 import pytest
 import viser
 from olley.api.main import create_app
-from olley.api.presets import PRESETS, preset
+from olley.api.services.presets import PRESETS, preset
 from olley_shared.schemas.report import HalfCarReport
 from olley_ui import layout, presenter, tour
 from olley_ui import lecture_tab as lt

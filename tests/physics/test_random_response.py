@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 import pytest
-from olley.api.presets import PRESETS
+from olley.api.services.presets import PRESETS
 from olley.physics.half_car import Axle, HalfCar
 from olley.physics.quarter_car import QuarterCar, quarter_car_state_space
 from olley.physics.random_response import (

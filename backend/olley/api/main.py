@@ -16,11 +16,11 @@ from fastapi.middleware.cors import CORSMiddleware
 from fastapi.routing import APIRoute
 
 from olley import __version__
-from olley.api.cache import ResponseCacheMiddleware
 from olley.api.config import Settings
 from olley.api.docs import install_offline_docs
-from olley.api.errors import install_error_handlers
-from olley.api.limits import BodySizeLimitMiddleware
+from olley.api.middleware.cache import ResponseCacheMiddleware
+from olley.api.middleware.errors import install_error_handlers
+from olley.api.middleware.limits import BodySizeLimitMiddleware
 from olley.api.routes import (
     comfort,
     full_car,

@@ -13,9 +13,9 @@ hands it to :func:`curve_response`:
         return curve_response(convert.quarter_car_curves(result), media)
 
 JSON is written by orjson straight to bytes (:func:`json_bytes`), without FastAPI's second
-validation of the returned model (the route builds the model from the core's
-arrays itself; :mod:`olley.api.convert` refuses non-finite numbers). ``response_model`` still
-documents the schema in ``/docs``.
+validation of the returned model (the service builds the model from the core's arrays
+itself; :mod:`olley.api.services.convert` refuses non-finite numbers). ``response_model``
+still documents the schema in ``/docs``.
 """
 
 from __future__ import annotations
@@ -83,7 +83,7 @@ def json_bytes(model: BaseModel) -> bytes:
 
     Models are serialised field by field (their ``__dict__``): our schemas have no aliases and no
     custom serialisers. orjson writes a NaN or infinite float as ``null``; the conversions of
-    :mod:`olley.api.convert` make sure there is none.
+    :mod:`olley.api.services.convert` make sure there is none.
     """
     return orjson.dumps(model, default=_fields)
 

@@ -3,7 +3,8 @@
 The values are the shared presets' (:data:`olley_shared.schemas.quarter_car.LECTURE_QUARTER_CAR`,
 :data:`olley_shared.schemas.pitch_bounce.LECTURE_PITCH_BOUNCE`,
 :data:`olley_shared.schemas.half_car.LECTURE_HALF_CAR`), read through the shared schemas so that
-they are validated once and converted by the API's own conversions (:mod:`olley.api.convert`).
+they are validated once and converted by the API's own conversions
+(:mod:`olley.api.services.convert`).
 
 References
 ----------
@@ -21,7 +22,7 @@ from olley_shared.schemas.pitch_bounce import LECTURE_PITCH_BOUNCE
 from olley_shared.schemas.pitch_bounce import PitchBounceVehicle as PitchBounceSchema
 from olley_shared.schemas.quarter_car import LECTURE_QUARTER_CAR, QuarterCarVehicle
 
-from olley.api import convert
+from olley.api.services import convert
 from olley.physics.half_car import HalfCar
 from olley.physics.pitch_bounce import PitchBounceVehicle
 from olley.physics.quarter_car import QuarterCar

@@ -3,11 +3,10 @@
 from __future__ import annotations
 
 import math
-from typing import Annotated, Literal, cast
+from typing import Annotated
 
 from fastapi import APIRouter, Body, Response
 from olley_shared.schemas.comfort import (
-    ComfortWords,
     EvaluateRequest,
     EvaluateResponse,
     Iso2631BoundariesRequest,
@@ -18,15 +17,11 @@ from olley_shared.schemas.comfort import (
     WeightingResponse,
 )
 
-from olley.api import answers
-from olley.api.convert import finite, finite_list, optional_finite
 from olley.api.deps import MediaTypeDep
 from olley.api.responses import CURVE_RESPONSES, ERROR_RESPONSES, curve_response, json_response
-from olley.physics import comfort as core
+from olley.api.services import comfort
 
 router = APIRouter(prefix="/comfort", tags=["comfort"])
-
-Criterion = Literal["jerk", "acceleration", "velocity"]
 
 THIRD_OCTAVES_HZ = [0.5, 0.63, 0.8, 1.0, 1.25, 1.6, 2.0, 2.5, 3.15, 4.0, 5.0, 6.3, 8.0, 10.0,
                     12.5, 16.0, 20.0, 25.0, 31.5, 40.0, 50.0, 63.0, 80.0]  # fmt: skip
@@ -72,13 +67,7 @@ def weighting(
 ) -> Response:
     """|W(j2πf)| of the band-limiting × a–v transition × upward-step filter (ISO 2631-1:1997
     Annex A)."""
-    gain = core.weighting_gain(body.weighting, body.frequency_hz)
-    return curve_response(
-        WeightingResponse.model_construct(
-            frequency_hz=list(body.frequency_hz), gain=finite_list(gain, "gain")
-        ),
-        media,
-    )
+    return curve_response(comfort.weighting(body), media)
 
 
 @router.post(
@@ -104,7 +93,7 @@ def janeway(
 ) -> Response:
     """Largest comfortable amplitude and acceleration: jerk 12.6 m/s³ (1–6 Hz), acceleration
     0.33 m/s² (6–20 Hz), velocity 2.7 mm/s (20–60 Hz); 0.0508 m at 1 Hz."""
-    return curve_response(answers.janeway_answer(body), media)
+    return curve_response(comfort.janeway(body), media)
 
 
 @router.post(
@@ -136,7 +125,7 @@ def iso2631_boundaries(
 ) -> Response:
     """Vertical (a_z) boundaries of the older ISO 2631 for an exposure time: FDP from the
     standard's 4–8 Hz levels and frequency shape, exposure limit ×2, reduced comfort ÷3.15."""
-    return curve_response(answers.iso2631_answer(body), media)
+    return curve_response(comfort.iso2631_boundaries(body), media)
 
 
 @router.post(
@@ -163,13 +152,4 @@ def evaluate(
     in the frequency domain to the zero-padded record, so the weighting holds at every accepted
     rate up to fs/2.5; then a_w, VDV, crest factor, the Annex C words and the absorbed power
     (Pradko & Lee, its filter applied the same way) are computed."""
-    result = core.evaluate_time_history(body.acceleration_m_s2, body.sample_rate_hz, body.weighting)
-    return json_response(
-        EvaluateResponse.model_construct(
-            weighted_rms_m_s2=finite(result.weighted_rms_m_s2, "weighted_rms_m_s2"),
-            comfort=cast(ComfortWords, result.comfort),
-            vdv_m_s1_75=finite(result.vdv_m_s1_75, "vdv_m_s1_75"),
-            crest_factor=optional_finite(result.crest_factor),
-            absorbed_power_w=finite(result.absorbed_power_w, "absorbed_power_w"),
-        )
-    )
+    return json_response(comfort.evaluate(body))

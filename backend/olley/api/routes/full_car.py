@@ -1,4 +1,4 @@
-"""``/api/v1/full-car/...``: the 7-dof full car with roll (issue 13): modes, equivalents, curves."""
+"""``/api/v1/full-car/...``: the 7-dof full car with roll: modes, equivalents, curves, runs."""
 
 from __future__ import annotations
 
@@ -19,7 +19,6 @@ from olley_shared.schemas.full_car import (
 )
 from pydantic import BaseModel
 
-from olley.api import full_car as answers
 from olley.api.deps import MediaTypeDep, SettingsDep
 from olley.api.responses import (
     CSV,
@@ -30,7 +29,7 @@ from olley.api.responses import (
     json_response,
     raw_json_response,
 )
-from olley.api.routes.half_car import check_samples
+from olley.api.services import full_car
 
 router = APIRouter(prefix="/full-car", tags=["full car"])
 
@@ -55,7 +54,7 @@ def modes(body: Annotated[FullCarVehicle, Body(openapi_examples=_EXAMPLES)]) -> 
     undamped frequencies, damping ratios, shapes); the roll frequency from the springs, tracks,
     bars and roll inertia; the front's share of the roll stiffness (k t²/2 + K_arb per axle);
     Olley's rules with rule 4 judged on the computed roll frequency."""
-    return json_response(answers.modes_answer(body))
+    return json_response(full_car.modes(body))
 
 
 @router.post(
@@ -68,7 +67,7 @@ def equivalents(body: Annotated[FullCarVehicle, Body(openapi_examples=_EXAMPLES)
     """The half car (both wheels of each axle: per-wheel values doubled), which the full car
     equals on identical left and right roads; each corner's quarter car (its static share of the
     body on its wheel)."""
-    return json_response(answers.equivalents_answer(body))
+    return json_response(full_car.equivalents(body))
 
 
 @router.post(
@@ -86,7 +85,7 @@ def frequency_response(
     """(K − ω²M + jωC) Q = (K0 + jωC0) Z0 with Z0 = (1, ±1, e, ±e) per metre of left front road,
     e = e^{−jωL/V}: bounce, pitch, roll, the acceleration at the seat (x, y), and each corner's
     suspension travel and dynamic tire load."""
-    return curve_response(answers.frequency_answer(body), media)
+    return curve_response(full_car.frequency_response(body), media)
 
 
 @router.post(
@@ -105,7 +104,7 @@ def random_response(
     "independent" 0, or "isotropic", Dodds & Robson 1973); S_y = |H_s|² S_s + |H_a|² S_a with
     the rear wheels delayed by L/V. The seat's a_w and absorbed power, the pitch and roll
     accelerations, and each corner's travel, dynamic tire load and lift-off probability."""
-    return json_response(answers.random_answer(body))
+    return json_response(full_car.random_response(body))
 
 
 @router.post(
@@ -127,8 +126,7 @@ def simulate(
     whatever ``time_step_s`` (the half car's engine), each signal's extremes and each tire's
     lift-off found between the samples. Under both tracks a symmetric car equals the half car of
     ``/full-car/equivalents``; a one-sided bump rolls it. CSV holds the per-sample columns."""
-    check_samples(settings, body.duration_s, body.time_step_s, ("body", "duration_s"))
-    answer = answers.simulation_answer(body)
+    answer = full_car.simulate(body, settings.max_simulation_samples)
     if media == CSV:
         columns = {k: v for k, v in answer.items() if isinstance(v, list)}
         return csv_response(columns)

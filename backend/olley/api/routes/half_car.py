@@ -9,7 +9,6 @@
 
 from __future__ import annotations
 
-import math
 from typing import Annotated
 
 from fastapi import APIRouter, Body, Response
@@ -25,12 +24,10 @@ from olley_shared.schemas.half_car import (
 )
 from olley_shared.schemas.report import HalfCarReport, HalfCarReportRequest
 
-from olley.api import answers
-from olley.api.config import Settings
 from olley.api.deps import MediaTypeDep, SettingsDep
-from olley.api.errors import InputError
-from olley.api.report import report_answer
 from olley.api.responses import CURVE_RESPONSES, ERROR_RESPONSES, curve_response, json_response
+from olley.api.services import half_car
+from olley.api.services import report as reports
 
 router = APIRouter(prefix="/half-car", tags=["half car"])
 
@@ -56,7 +53,7 @@ def modes(
 ) -> Response:
     """Bounce, pitch, front and rear wheel hop: damped frequency, damping ratio, undamped
     frequency, normalised shape, character and oscillation centre, by increasing frequency."""
-    return json_response(answers.half_car_modes_answer(body))
+    return json_response(half_car.modes(body))
 
 
 @router.post(
@@ -82,7 +79,7 @@ def equivalents(
     axle's unsprung mass, spring, damper and tire, both wheels together) and the pitch-bounce
     body on the ride rates k_s k_tr/(k_s + k_tr). A corner has the same frequencies as its axle's
     quarter car but half its loads."""
-    return json_response(answers.half_car_equivalents_answer(body))
+    return json_response(half_car.equivalents(body))
 
 
 @router.post(
@@ -116,7 +113,7 @@ def frequency_response(
     """Bounce, pitch, seat acceleration, wheel hops, suspension travels and dynamic tire loads
     per metre of road at the front wheel (the rear wheel sees it L/V later), as magnitude and
     phase [deg]. ``Accept: text/csv`` gives one row per frequency."""
-    return curve_response(answers.half_car_frequency_answer(body), media)
+    return curve_response(half_car.frequency_response(body), media)
 
 
 @router.post(
@@ -199,23 +196,7 @@ def simulate(
     its sample. A step rises over ``rise_length_m`` (default 0.1 m, a tire's contact length);
     a zero rise on a tire with damping has no finite tire force: 422. Over the sample cap: 422.
     CSV (``Accept: text/csv``) holds the per-time-step columns, lift-off as 1/0."""
-    check_samples(settings, body.duration_s, body.time_step_s, ("body", "duration_s"))
-    return curve_response(answers.simulation_answer(body), media)
-
-
-def check_samples(
-    settings: Settings, duration_s: float, time_step_s: float, loc: tuple[str, ...]
-) -> None:
-    """Refuse (422) a simulation over this server's sample cap (the schemas check the
-    absolute one)."""
-    samples = math.floor(duration_s / time_step_s + 1e-9) + 1
-    if samples > settings.max_simulation_samples:
-        raise InputError(
-            loc,
-            f"duration_s / time_step_s + 1 = {samples} samples exceeds this server's cap of "
-            f"{settings.max_simulation_samples} samples; shorten duration_s or lengthen "
-            "time_step_s",
-        )
+    return curve_response(half_car.simulate(body, settings.max_simulation_samples), media)
 
 
 _REPORT_TIRE = {
@@ -299,11 +280,4 @@ def report(
     random response of an undamped car, say) is listed in ``refused`` with the API's message,
     and the others are answered. ``ride_limit`` (a search over speeds) takes the longest: the
     dashboard asks for it in a second request once the sliders rest."""
-    if "simulation" in body.sections or "full_car_simulation" in body.sections:
-        check_samples(
-            settings,
-            body.simulation.duration_s,
-            body.simulation.time_step_s,
-            ("body", "simulation", "duration_s"),
-        )
-    return json_response(report_answer(body))
+    return json_response(reports.report(body, settings.max_simulation_samples))

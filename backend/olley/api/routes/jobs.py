@@ -1,16 +1,16 @@
-"""``/api/v1/jobs/{job_id}``: the background sweeps' state, result and cancellation (issue 12)."""
+"""``/api/v1/jobs/{job_id}``: the background sweeps' state, result and cancellation."""
 
 from __future__ import annotations
 
 from typing import Annotated, Any
 
-from fastapi import APIRouter, HTTPException, Path, Request, Response
+from fastapi import APIRouter, HTTPException, Path, Response
 from olley_shared.schemas.common import ErrorResponse
 from olley_shared.schemas.sweep import JobStatus
 
-from olley.api import jobs, sweeps
-from olley.api.deps import MediaTypeDep
+from olley.api.deps import MediaTypeDep, SettingsDep
 from olley.api.responses import CSV, json_response, raw_json_response
+from olley.api.services import sweeps
 
 router = APIRouter(prefix="/jobs", tags=["design sweeps"])
 
@@ -32,10 +32,10 @@ def _missing(job_id: str) -> HTTPException:
     operation_id="job_status",
     summary="A background sweep's state and progress",
 )
-async def job_status(job_id: JobId, request: Request) -> Response:
+async def job_status(job_id: JobId, settings: SettingsDep) -> Response:
     """`state` is "queued", "running", "done" or "failed"; `progress` (0 to 1, the share of the
     designs evaluated) never goes back; `result_url` once done, `error` if failed."""
-    found = jobs.status(jobs.store_of(request), job_id)
+    found = sweeps.job_status(settings, job_id)
     if found is None:
         raise _missing(job_id)
     return json_response(found)
@@ -56,23 +56,18 @@ async def job_status(job_id: JobId, request: Request) -> Response:
     operation_id="job_result",
     summary="A background sweep's answer",
 )
-def job_result(job_id: JobId, request: Request, media: MediaTypeDep) -> Response:
+def job_result(job_id: JobId, settings: SettingsDep, media: MediaTypeDep) -> Response:
     """The same answer as the foreground sweep of the same request."""
-    store = jobs.store_of(request)
-    found = jobs.status(store, job_id)
+    found = sweeps.job_result(settings, job_id)
     if found is None:
         raise _missing(job_id)
-    saved = store.load(job_id) if found.state == "done" else None
-    if saved is None:
+    if isinstance(found, JobStatus):
         raise HTTPException(
             status_code=409, detail=f"job {job_id!r} is {found.state}, not done: no result"
         )
-    figures, result = saved
     if media == CSV:
-        return Response(
-            content=sweeps.csv_answer(figures, result), media_type="text/csv; charset=utf-8"
-        )
-    return raw_json_response(sweeps.answer(figures, result))
+        return Response(content=found.csv(), media_type="text/csv; charset=utf-8")
+    return raw_json_response(found.content())
 
 
 @router.delete(
@@ -82,8 +77,8 @@ def job_result(job_id: JobId, request: Request, media: MediaTypeDep) -> Response
     operation_id="job_delete",
     summary="Cancel a background sweep and delete it",
 )
-async def job_delete(job_id: JobId, request: Request) -> Response:
+async def job_delete(job_id: JobId, settings: SettingsDep) -> Response:
     """Stops the job at its next chunk and removes it and its result."""
-    if not jobs.store_of(request).delete(job_id):
+    if not sweeps.delete_job(settings, job_id):
         raise _missing(job_id)
     return Response(status_code=204)

@@ -11,8 +11,8 @@ from olley_shared.schemas.pitch_bounce import (
     PitchBounceModesResponse,
 )
 
-from olley.api import answers
 from olley.api.responses import ERROR_RESPONSES, json_response
+from olley.api.services import pitch_bounce
 
 router = APIRouter(prefix="/pitch-bounce", tags=["pitch-bounce"])
 
@@ -46,4 +46,4 @@ def modes(
     numbers of rule 1 (lecture slide "Olley's rules": "rear suspension frequency must be greater
     than the front one", the stiffness centre "at least 6,5% of the wheelbase behind the CG"):
     the front and rear ride frequencies, their ratio and the stiffness centre's position."""
-    return json_response(answers.pitch_bounce_answer(body))
+    return json_response(pitch_bounce.modes(body))

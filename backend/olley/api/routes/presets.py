@@ -5,8 +5,8 @@ from __future__ import annotations
 from fastapi import APIRouter, Response
 from olley_shared.schemas.presets import PresetsResponse
 
-from olley.api.presets import PRESETS
 from olley.api.responses import json_response
+from olley.api.services.presets import PRESETS
 
 router = APIRouter(tags=["presets"])
 

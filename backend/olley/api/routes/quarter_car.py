@@ -18,7 +18,6 @@ from olley_shared.schemas.quarter_car import (
     QuarterCarVehicle,
 )
 
-from olley.api import answers
 from olley.api.deps import MediaTypeDep
 from olley.api.responses import (
     CURVE_RESPONSES,
@@ -27,6 +26,7 @@ from olley.api.responses import (
     curve_response,
     json_response,
 )
+from olley.api.services import quarter_car
 
 router = APIRouter(prefix="/quarter-car", tags=["quarter car"])
 
@@ -58,7 +58,7 @@ def modes(
 ) -> Response:
     """Undamped body and wheel-hop frequencies, exact (characteristic equation) and approximate
     (k*/m_s and (k_s + k_tr)/m_us), and the damped modes from the eigenvalues, body first."""
-    return json_response(answers.quarter_car_modes_answer(body))
+    return json_response(quarter_car.modes(body))
 
 
 @router.post(
@@ -90,7 +90,7 @@ def frequency_response(
     """Body, wheel, suspension travel, tire deflection, body acceleration and dynamic tire load
     per metre of road, each as magnitude and phase [deg]. ``Accept: text/csv`` gives one row per
     frequency with the same column names."""
-    return curve_response(answers.quarter_car_frequency_answer(body), media)
+    return curve_response(quarter_car.frequency_response(body), media)
 
 
 @router.post(
@@ -137,7 +137,7 @@ def study(
 
     CSV (``Accept: text/csv``) is in long format: columns ``value_index``, ``value``, then the
     columns of the frequency response; one row per value and frequency."""
-    response = answers.parameter_study_answer(body)
+    response = quarter_car.parameter_study_answer(body)
     return curve_response(response, media, csv_columns=lambda: _long_format(response))
 
 

@@ -19,8 +19,8 @@ from olley_shared.schemas.random_response import (
     QuarterCarRandomResponse,
 )
 
-from olley.api import answers
 from olley.api.responses import ERROR_RESPONSES, json_response
+from olley.api.services import half_car, quarter_car
 
 router = APIRouter(tags=["random response"])
 
@@ -68,7 +68,7 @@ def quarter_car_random(
     sweep's (`/quarter-car/sweep`) for the same design; lift-off probability Φ(−F_static/σ_F)
     for a Gaussian tire load. An undamped car (damping 0, the default) has an unbounded r.m.s.
     response: 422."""
-    return json_response(answers.quarter_car_random_answer(body))
+    return json_response(quarter_car.random_response(body))
 
 
 @router.post(
@@ -115,4 +115,4 @@ def half_car_random(
 ) -> Response:
     """S_y = |H_f + H_r e^{−jωL/V}|² S(f) (the rear wheel follows the front one); seat comfort
     and road holding per axle."""
-    return json_response(answers.half_car_random_answer(body))
+    return json_response(half_car.random_response(body))

@@ -1,4 +1,4 @@
-"""``/api/v1/quarter-car/sweep`` and ``/api/v1/half-car/sweep``: design sweeps (issue 12).
+"""``/api/v1/quarter-car/sweep`` and ``/api/v1/half-car/sweep``: design sweeps.
 
 A grid of designs (the cartesian product of the swept parameters' values) on a road PSD: every
 figure of the random response per design, the comfort–road-holding Pareto front, the designs that
@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from typing import Annotated, Any
 
-from fastapi import APIRouter, Body, Request, Response
+from fastapi import APIRouter, Body, Response
 from olley_shared.schemas.sweep import (
     HalfCarSweepRequest,
     HalfCarSweepResponse,
@@ -21,9 +21,10 @@ from olley_shared.schemas.sweep import (
 )
 from olley_shared.vocabulary import MAX_BACKGROUND_DESIGNS, MAX_FOREGROUND_DESIGNS
 
-from olley.api import jobs, sweeps
-from olley.api.deps import MediaTypeDep
+from olley.api.config import Settings
+from olley.api.deps import MediaTypeDep, SettingsDep
 from olley.api.responses import CSV, ERROR_RESPONSES, raw_json_response
+from olley.api.services import sweeps
 
 router = APIRouter(tags=["design sweeps"])
 
@@ -67,16 +68,18 @@ HALF_DESCRIPTION = (
 )
 
 
-def _answer(body: sweeps.SweepRequest, request: Request, media: str) -> Response:
-    plan = sweeps.plan(body)
-    if body.run == "background":
-        return jobs.submit(request, plan)
-    result = sweeps.run(plan)
-    if media == CSV:
+def _answer(body: sweeps.SweepRequest, settings: Settings, media: str) -> Response:
+    answered = sweeps.sweep(body, settings)
+    if isinstance(answered, JobAccepted):
         return Response(
-            content=sweeps.csv_answer(plan.figures, result), media_type="text/csv; charset=utf-8"
+            content=answered.model_dump_json(),
+            status_code=202,
+            media_type="application/json",
+            headers={"Location": answered.status_url},
         )
-    return raw_json_response(sweeps.answer(plan.figures, result))
+    if media == CSV:
+        return Response(content=answered.csv(), media_type="text/csv; charset=utf-8")
+    return raw_json_response(answered.content())
 
 
 @router.post(
@@ -119,11 +122,11 @@ def quarter_car_sweep(
             }
         ),
     ],
-    request: Request,
+    settings: SettingsDep,
     media: MediaTypeDep,
 ) -> Response:
     """The designs of the grid on the road PSD (see the description)."""
-    return _answer(body, request, media)
+    return _answer(body, settings, media)
 
 
 @router.post(
@@ -145,8 +148,8 @@ def half_car_sweep(
             }
         ),
     ],
-    request: Request,
+    settings: SettingsDep,
     media: MediaTypeDep,
 ) -> Response:
     """The half-car designs of the grid on the road PSD (see the description)."""
-    return _answer(body, request, media)
+    return _answer(body, settings, media)

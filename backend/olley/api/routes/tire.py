@@ -10,8 +10,8 @@ from olley_shared.schemas.tire import (
     TireNonuniformityResponse,
 )
 
-from olley.api import answers
 from olley.api.responses import ERROR_RESPONSES, json_response
+from olley.api.services import tire
 
 router = APIRouter(prefix="/tire", tags=["tire"])
 
@@ -80,4 +80,4 @@ def nonuniformity(
     tires", Gillespie Fig 5.6): a free runout gives F1 = 0.7 × runout × tire rate ("In practice it
     is only about 70% of this magnitude"), a loaded radial runout F1 = runout × tire rate ("simply
     multiplying by the radial spring rate of the tire")."""
-    return json_response(answers.tire_answer(body))
+    return json_response(tire.nonuniformity(body))

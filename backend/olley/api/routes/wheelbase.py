@@ -7,9 +7,9 @@ from typing import Annotated
 from fastapi import APIRouter, Body, Response
 from olley_shared.schemas.wheelbase import WheelbaseFilterRequest, WheelbaseFilterResponse
 
-from olley.api import answers
 from olley.api.deps import MediaTypeDep
 from olley.api.responses import CURVE_RESPONSES, curve_response
+from olley.api.services import pitch_bounce
 
 router = APIRouter(tags=["wheelbase filter"])
 
@@ -45,4 +45,4 @@ def filter_gains(
     that excite only bounce (λ = L/k) or only pitch (λ = 2L/(2k+1)) in the grid's range. The CSV
     (``Accept: text/csv``) holds the per-frequency columns only; the JSON carries the lists of
     wavelengths too."""
-    return curve_response(answers.wheelbase_filter_answer(body), media)
+    return curve_response(pitch_bounce.wheelbase_filter_answer(body), media)

@@ -10,7 +10,8 @@ puts in the JSON schema), and falls back to the unit in the field's name (``_kg`
 Handled here:
 
 - :class:`fastapi.exceptions.RequestValidationError` (schema errors, malformed JSON) -> 422;
-- :class:`InputError`, raised by a route for a problem the schema cannot see -> 422;
+- :class:`olley.api.services.errors.InputError`, raised by a service for a problem the schema
+  cannot see -> 422;
 - :class:`ValueError` from the physics core -> 422 with the core's message;
 - :class:`ArithmeticError` (a division by an underflowed zero, an overflow) and numpy's
   ``LinAlgError`` from the core, reachable only with extreme inputs such as a 5e-324 kg mass
@@ -36,7 +37,7 @@ from pydantic.fields import FieldInfo
 from starlette.exceptions import HTTPException as StarletteHTTPException
 from starlette.routing import Match
 
-Loc = Sequence[str | int]
+from olley.api.services.errors import InputError, Loc
 
 _UNIT_SUFFIXES = (
     # Longest first where one suffix ends another ("_kg_m" before "_m", "_m_s" before "_s").
@@ -69,30 +70,6 @@ items, such as ``acceleration_m_s2[3]``)."""
 
 STUDY_VALUES_UNIT = "the unit of the chosen parameter (kg, N/m or N·s/m)"
 """The unit of the parameter study's ``values`` when the request names no known parameter."""
-
-
-class InputError(Exception):
-    """An invalid request the schema cannot see (e.g. a cap from the settings): answered 422.
-
-    Parameters
-    ----------
-    loc : sequence of str or int
-        Where, e.g. ``("body", "duration_s")``.
-    message : str
-        What is wrong, naming the unit and the bound, e.g. ``"must be ≤ 10 s (got 20)"``.
-    error_type : str
-        A short machine-readable type, default ``"value_error"``.
-    """
-
-    def __init__(self, loc: Loc, message: str, error_type: str = "value_error") -> None:
-        super().__init__(message)
-        self.loc = tuple(loc)
-        self.message = message
-        self.error_type = error_type
-
-    def __reduce__(self) -> tuple[type[InputError], tuple[Loc, str, str]]:
-        # picklable with its location, so it crosses from a Dask worker's task intact
-        return (InputError, (self.loc, self.message, self.error_type))
 
 
 def _unwrap(annotation: Any) -> Any:

@@ -1,4 +1,6 @@
-"""The answers of ``/api/v1/full-car/...`` (issue 13): schema in, one core call, schema out."""
+"""The full car: ``/full-car/modes``, ``/equivalents``, ``/frequency-response``,
+``/random-response`` and ``/simulate``. Each answer has a ``*_of`` twin that takes the core's car,
+which the report calls with the car it converted once."""
 
 from __future__ import annotations
 
@@ -22,9 +24,10 @@ from olley_shared.schemas.full_car import (
 from olley_shared.schemas.half_car import Axle, HalfCarVehicle
 from olley_shared.schemas.pitch_bounce import OlleyRuleOut
 
-from olley.api import convert
-from olley.api.convert import finite
-from olley.api.errors import InputError
+from olley.api.services import convert
+from olley.api.services.convert import finite
+from olley.api.services.errors import InputError
+from olley.api.services.half_car import check_samples
 from olley.physics import full_car as core
 from olley.physics.comfort import comfort_rating
 from olley.physics.random_response import UndampedModeError
@@ -47,9 +50,13 @@ def vehicle(body: FullCarVehicle) -> core.FullCar:
     )
 
 
-def modes_answer(body: FullCarVehicle) -> FullCarModesResponse:
+def modes(body: FullCarVehicle) -> FullCarModesResponse:
     """``POST /full-car/modes``."""
-    result = core.full_car_modes(vehicle(body))
+    return modes_of(vehicle(body))
+
+
+def modes_of(car: core.FullCar) -> FullCarModesResponse:
+    result = core.full_car_modes(car)
     front, rear = result.roll_stiffness_n_m_per_rad
     return FullCarModesResponse(
         modes=[
@@ -78,7 +85,7 @@ def modes_answer(body: FullCarVehicle) -> FullCarModesResponse:
     )
 
 
-def equivalents_answer(body: FullCarVehicle) -> FullCarEquivalentsResponse:
+def equivalents(body: FullCarVehicle) -> FullCarEquivalentsResponse:
     """``POST /full-car/equivalents``."""
     result = core.full_car_equivalents(vehicle(body))
     half = result.half_car
@@ -100,10 +107,16 @@ def equivalents_answer(body: FullCarVehicle) -> FullCarEquivalentsResponse:
     )
 
 
-def frequency_answer(body: FullCarFrequencyRequest) -> FullCarFrequencyResponse:
+def frequency_response(body: FullCarFrequencyRequest) -> FullCarFrequencyResponse:
     """``POST /full-car/frequency-response``."""
+    return frequency_response_of(vehicle(body.vehicle), body)
+
+
+def frequency_response_of(
+    car: core.FullCar, body: FullCarFrequencyRequest
+) -> FullCarFrequencyResponse:
     r = core.full_car_response(
-        vehicle(body.vehicle),
+        car,
         body.speed_m_s,
         convert.grid(body),
         body.inputs,
@@ -137,11 +150,15 @@ def frequency_answer(body: FullCarFrequencyRequest) -> FullCarFrequencyResponse:
     )
 
 
-def random_answer(body: FullCarRandomRequest) -> FullCarRandomResponse:
+def random_response(body: FullCarRandomRequest) -> FullCarRandomResponse:
     """``POST /full-car/random-response``."""
+    return random_response_of(vehicle(body.vehicle), body)
+
+
+def random_response_of(car: core.FullCar, body: FullCarRandomRequest) -> FullCarRandomResponse:
     try:
         r = core.full_car_random_response(
-            vehicle(body.vehicle),
+            car,
             convert.psd_model(body.road),
             body.speed_m_s,
             body.coherence,
@@ -174,12 +191,18 @@ def random_answer(body: FullCarRandomRequest) -> FullCarRandomResponse:
     )
 
 
-def simulation_answer(body: FullCarSimulationRequest) -> dict[str, Any]:
-    """``POST /full-car/simulate`` (the server's sample cap is the route's to check): a dict by
-    the response model's fields (the signals' lists are many; built once, not validated twice)."""
+def simulate(body: FullCarSimulationRequest, max_samples: int) -> dict[str, Any]:
+    """``POST /full-car/simulate``, within this server's sample cap."""
+    check_samples(body.duration_s, body.time_step_s, max_samples, ("body", "duration_s"))
+    return simulate_of(vehicle(body.vehicle), body)
+
+
+def simulate_of(car: core.FullCar, body: FullCarSimulationRequest) -> dict[str, Any]:
+    """A dict by the response model's fields (the signals' lists are many; built once, not
+    validated twice)."""
     try:
         r = simulate_full_car(
-            vehicle(body.vehicle),
+            car,
             convert.road(body.road),
             body.speed_m_s,
             body.duration_s,

@@ -42,8 +42,8 @@ from olley_shared.schemas.pitch_bounce import LECTURE_PITCH_BOUNCE, PitchBounceV
 from olley_shared.schemas.presets import Preset
 from olley_shared.schemas.quarter_car import LECTURE_QUARTER_CAR, QuarterCarVehicle
 
-from olley.api import convert
-from olley.api.full_car import vehicle as full_car_vehicle
+from olley.api.services import convert
+from olley.api.services.full_car import vehicle as full_car_vehicle
 from olley.physics import sdof
 from olley.physics.constants import GRAVITY_M_S2
 from olley.physics.full_car import full_car_modes

@@ -1,11 +1,8 @@
-"""Background sweeps: jobs on disk, where every API worker sees them (issue 12).
+"""The jobs' directory: each background sweep's state and result on disk.
 
-A sweep with ``"run": "background"`` gets ``202 {"job_id", "status_url"}``. The worker that took
-it evaluates the grid in chunks on the engine (:mod:`olley.api.engine`) in a thread, writing its
-state and progress to ``<jobs_dir>/<job_id>/state.json`` (replaced atomically, so a reader never
-sees half a file) and, when done, the result to ``result.npz`` and ``meta.json``; any worker
-answers ``GET /jobs/{id}`` and ``GET /jobs/{id}/result`` from those files. ``DELETE`` removes the
-job's directory; the computing thread sees it between chunks and stops.
+``<jobs_dir>/<job_id>/state.json`` holds the state and progress (replaced atomically, so a
+reader never sees half a file); a finished job adds ``result.npz`` and ``meta.json``. Every API
+worker, and every machine that shares the directory, reads the same files.
 """
 
 from __future__ import annotations
@@ -14,33 +11,14 @@ import json
 import os
 import shutil
 import tempfile
-import threading
 import time
 import uuid
 from pathlib import Path
 from typing import Any
 
 import numpy as np
-from fastapi import Request, Response
-from olley_shared.schemas.sweep import JobAccepted, JobState, JobStatus
 
-from olley.api import sweeps
-from olley.api.config import Settings
-from olley.api.engine import Cancelled, Engine, engine_for
-from olley.api.errors import InputError
 from olley.physics import sweeps as core_sweeps
-
-API_PREFIX = "/api/v1"
-
-PROGRESS_STEPS = 20
-"""A job of fewer than ``PROGRESS_STEPS × sweep_chunk_designs`` designs is cut into about this many
-chunks, so its progress moves in steps even for a dashboard's grid."""
-
-MIN_CHUNK_DESIGNS = 256
-"""The smallest chunk: below it a task's overhead outweighs its computation."""
-
-ANALYSIS_SHARE = 0.02
-"""Share of the progress kept for the front, the best design and the optimum after the chunks."""
 
 
 class JobStore:
@@ -160,103 +138,3 @@ class JobStore:
             optimum=None if optimum is None else core_sweeps.Optimum(**optimum),
         )
         return tuple(meta["figures"]), result
-
-
-_SHARED: dict[str, tuple[JobStore, Engine]] = {}
-_SHARED_LOCK = threading.Lock()
-
-
-def _store_and_engine(settings: Settings) -> tuple[JobStore, Engine]:
-    """One store and one engine per jobs directory in a process (the engine's cluster is
-    started once)."""
-    root = settings.jobs_dir or str(Path(tempfile.gettempdir()) / "olley-jobs")
-    key = f"{root}|{settings.sweep_engine}|{settings.dask_scheduler}"
-    with _SHARED_LOCK:
-        if key not in _SHARED:
-            _SHARED[key] = (JobStore(Path(root)), engine_for(settings))
-        return _SHARED[key]
-
-
-def store_of(request: Request) -> JobStore:
-    """The job store of the app's settings."""
-    return _store_and_engine(request.app.state.settings)[0]
-
-
-def status_url(job_id: str) -> str:
-    """Where to follow a job."""
-    return f"{API_PREFIX}/jobs/{job_id}"
-
-
-def submit(request: Request, plan: sweeps.SweepPlan) -> Response:
-    """Start a background sweep; answer 202 with its id and status URL."""
-    settings: Settings = request.app.state.settings
-    store, engine = _store_and_engine(settings)
-    job_id = store.create(plan.count)
-    thread = threading.Thread(
-        target=execute,
-        args=(store, engine, job_id, plan, settings.sweep_chunk_designs),
-        name=f"olley-sweep-{job_id[:8]}",
-        daemon=True,
-    )
-    thread.start()
-    body = JobAccepted(job_id=job_id, status_url=status_url(job_id))
-    return Response(
-        content=body.model_dump_json(),
-        status_code=202,
-        media_type="application/json",
-        headers={"Location": body.status_url},
-    )
-
-
-def execute(
-    store: JobStore, engine: Engine, job_id: str, plan: sweeps.SweepPlan, chunk_designs: int
-) -> None:
-    """Run a job to its end: done, failed, or stopped because it was deleted."""
-    try:
-        store.write(job_id, state="running", progress=0.0)
-        designs = core_sweeps.grid_designs(plan.base, plan.parameters)
-
-        def progress(done: int, total: int) -> None:
-            store.write(job_id, progress=(1.0 - ANALYSIS_SHARE) * done / total)
-
-        # about 20 chunks (a progress bar that moves) for a job of fewer designs than that
-        chunk = min(chunk_designs, max(MIN_CHUNK_DESIGNS, -(-plan.count // PROGRESS_STEPS)))
-        figures = engine.evaluate(
-            plan.evaluate, designs, chunk, progress, lambda: not store.exists(job_id)
-        )
-        result = core_sweeps.analyse(
-            designs,
-            list(plan.parameters),
-            figures,
-            plan.evaluate,
-            plan.comfort,
-            plan.objective,
-            plan.limits,
-            plan.optimise,
-        )
-        if not store.exists(job_id):
-            return
-        store.save(job_id, plan.figures, result)
-        store.write(job_id, state="done", progress=1.0)
-    except Cancelled:
-        return
-    except InputError as error:
-        store.write(job_id, state="failed", error=f"{'.'.join(map(str, error.loc))}: {error}")
-    except Exception as error:  # the job fails, the server goes on; the error says why
-        store.write(job_id, state="failed", error=f"{type(error).__name__}: {error}")
-
-
-def status(store: JobStore, job_id: str) -> JobStatus | None:
-    """The job's status, or None if there is no such job."""
-    state = store.read(job_id)
-    if state is None or "state" not in state:
-        return None
-    job_state: JobState = state["state"]
-    return JobStatus(
-        job_id=job_id,
-        state=job_state,
-        progress=float(state["progress"]),
-        count=int(state["count"]),
-        result_url=f"{status_url(job_id)}/result" if job_state == "done" else None,
-        error=state.get("error"),
-    )

@@ -1,9 +1,11 @@
-"""The answers of ``POST /quarter-car/sweep`` and ``POST /half-car/sweep`` (issue 12).
+"""Design sweeps: ``POST /quarter-car/sweep``, ``POST /half-car/sweep`` and their jobs.
 
-A sweep request becomes a grid of designs and one evaluation of the batched random response
-(:mod:`olley.physics.sweeps`); the answer holds one list per figure, the Pareto front, the feasible
-designs, the best design and the continuous optimum. The same functions serve the foreground
-request and the background job (:mod:`olley.api.jobs`), which evaluates the grid in chunks.
+A sweep request becomes a plan (:class:`olley.api.jobs.plan.SweepPlan`): a grid of designs and
+one evaluation of the batched random response (:mod:`olley.physics.sweeps`). The answer holds one
+list per figure, the Pareto front, the feasible designs, the best design and the continuous
+optimum. A foreground sweep is computed here; a background one is a job
+(:mod:`olley.api.jobs.runner`), which evaluates the grid in chunks, and its answer is built here
+from the saved result, so both are the same.
 """
 
 from __future__ import annotations
@@ -14,7 +16,13 @@ from typing import Any, cast
 
 import numpy as np
 from numpy.typing import NDArray
-from olley_shared.schemas.sweep import HalfCarSweepRequest, QuarterCarSweepRequest, SweepParameters
+from olley_shared.schemas.sweep import (
+    HalfCarSweepRequest,
+    JobAccepted,
+    JobStatus,
+    QuarterCarSweepRequest,
+    SweepParameters,
+)
 from olley_shared.vocabulary import (
     HALF_CAR_FIGURES,
     QUARTER_CAR_FIGURES,
@@ -23,55 +31,18 @@ from olley_shared.vocabulary import (
     SPEED_PARAMETER,
 )
 
-from olley.api import convert
-from olley.api.errors import InputError
+from olley.api.config import Settings
+from olley.api.jobs import runner
+from olley.api.jobs.plan import SweepPlan
 from olley.api.responses import csv_text
+from olley.api.services import convert
+from olley.api.services.errors import InputError
 from olley.physics import random_response as core_random
 from olley.physics import sweeps as core_sweeps
 from olley.physics.road_psd import RoadPsd
 
 FloatArray = NDArray[np.float64]
 SweepRequest = QuarterCarSweepRequest | HalfCarSweepRequest
-
-
-@dataclass(frozen=True)
-class SweepPlan:
-    """A sweep request in the core's terms.
-
-    Attributes
-    ----------
-    kind : {"quarter_car", "half_car"}
-        The model.
-    base : dict of str to float
-        Every vehicle field (dotted for the half car's axles) and ``speed_m_s``.
-    parameters : dict of str to list of float
-        The swept parameters (``road_class`` as indices 0..7).
-    evaluate : callable
-        Designs → figures, each road class on its own road.
-    figures : tuple of str
-        The figures of the answer, in order.
-    comfort, objective : str
-        The Pareto front's comfort figure; the figure the best design and the optimum minimise.
-    limits : dict of str to (min, max)
-        The constraints.
-    optimise : bool
-        Whether to search the continuous optimum.
-    """
-
-    kind: str
-    base: dict[str, float]
-    parameters: dict[str, list[float]]
-    evaluate: core_sweeps.Evaluate
-    figures: tuple[str, ...]
-    comfort: str
-    objective: str
-    limits: dict[str, tuple[float | None, float | None]]
-    optimise: bool
-
-    @property
-    def count(self) -> int:
-        """Number of designs."""
-        return core_sweeps.grid_size([len(v) for v in self.parameters.values()])
 
 
 def _flat_vehicle(vehicle: Any, prefix: str = "") -> dict[str, float]:
@@ -225,3 +196,45 @@ def csv_answer(figures: Sequence[str], result: core_sweeps.SweepResult) -> str:
     if result.feasible is not None:
         columns["feasible"] = result.feasible.tolist()
     return csv_text(columns)
+
+
+@dataclass(frozen=True)
+class SweepAnswer:
+    """A finished sweep, to be written as JSON (:meth:`content`) or CSV (:meth:`csv`)."""
+
+    figures: tuple[str, ...]
+    result: core_sweeps.SweepResult
+
+    def content(self) -> dict[str, Any]:
+        return answer(self.figures, self.result)
+
+    def csv(self) -> str:
+        return csv_answer(self.figures, self.result)
+
+
+def sweep(body: SweepRequest, settings: Settings) -> SweepAnswer | JobAccepted:
+    """A sweep request's answer, or with ``"run": "background"`` the job that computes it."""
+    sweep_plan = plan(body)
+    if body.run == "background":
+        return runner.submit(settings, sweep_plan)
+    return SweepAnswer(sweep_plan.figures, run(sweep_plan))
+
+
+def job_status(settings: Settings, job_id: str) -> JobStatus | None:
+    """A job's status, or None if there is no such job."""
+    return runner.status(runner.store_of(settings), job_id)
+
+
+def job_result(settings: Settings, job_id: str) -> SweepAnswer | JobStatus | None:
+    """A done job's answer; the status of a job that is not done; None if there is no job."""
+    store = runner.store_of(settings)
+    found = runner.status(store, job_id)
+    if found is None:
+        return None
+    saved = store.load(job_id) if found.state == "done" else None
+    return found if saved is None else SweepAnswer(*saved)
+
+
+def delete_job(settings: Settings, job_id: str) -> bool:
+    """Cancel a job and delete it; False if there was no such job."""
+    return runner.store_of(settings).delete(job_id)

@@ -1,15 +1,18 @@
 """``POST /api/v1/half-car/report``: every section of one design's picture, in process.
 
-Each section is the answer (:mod:`olley.api.answers`) of a single endpoint for the request that
-the report's input implies; the functions ending in ``_request`` build those requests, so a test
-(or a script) can ask the single endpoints the same questions and compare. A section whose
-input the core refuses (e.g. the random response of an undamped car) is listed in ``refused``
-with the API's message; the other sections are answered.
+Each section is the answer of a single endpoint for the request that the report's input implies;
+the functions ending in ``_request`` build those requests, so a test (or a script) can ask the
+single endpoints the same questions and compare. The report converts the vehicle to the core's
+half car once (and the full car once), and computes every section from those objects with the
+services' ``*_of`` functions, which the single endpoints call too. A section whose input the
+core refuses (e.g. the random response of an undamped car) is listed in ``refused`` with the
+API's message; the other sections are answered.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable
+from functools import cached_property
 from typing import Any, Literal, get_args
 
 from olley_shared.schemas.comfort import Iso2631BoundariesRequest, JanewayRequest
@@ -46,9 +49,19 @@ from olley_shared.schemas.wheelbase import WheelbaseFilterRequest
 from olley_shared.vocabulary import FullCarInputs
 from pydantic import ValidationError
 
-from olley.api import answers
-from olley.api import full_car as full_answers
-from olley.api.errors import InputError
+from olley.api.services import (
+    comfort,
+    convert,
+    full_car,
+    half_car,
+    pitch_bounce,
+    quarter_car,
+    tire,
+)
+from olley.api.services.errors import InputError
+from olley.physics.full_car import FullCar
+from olley.physics.half_car import HalfCar, HalfCarEquivalents
+from olley.physics.quarter_car import QuarterCar
 
 FULL_CAR_INPUTS: tuple[FullCarInputs, ...] = get_args(FullCarInputs)
 
@@ -255,128 +268,137 @@ def _refusal(section: ReportSection, error: Exception) -> SectionRefusal:
     return SectionRefusal(section=section, loc=["body"], message=str(error))
 
 
-def report_answer(body: HalfCarReportRequest) -> HalfCarReport:
-    """The report of one design (the server's simulation cap is the route's to check)."""
+class _Design:
+    """One report's design: its core objects, each converted or computed once."""
+
+    def __init__(self, body: HalfCarReportRequest) -> None:
+        self.body = body
+
+    @cached_property
+    def car(self) -> HalfCar:
+        return convert.half_car(self.body.vehicle)
+
+    @cached_property
+    def equivalents(self) -> HalfCarEquivalents:
+        return half_car.equivalents_of(self.car)
+
+    @cached_property
+    def equivalents_answer(self) -> HalfCarEquivalentsResponse:
+        return convert.half_car_equivalents(self.equivalents)
+
+    def quarter_car(self, axle: Axle) -> QuarterCar:
+        eq = self.equivalents
+        return eq.front_quarter_car if axle == "front" else eq.rear_quarter_car
+
+    @cached_property
+    def front_modes(self) -> QuarterCarModesResponse:
+        return quarter_car.modes_of(self.quarter_car("front"))
+
+    @cached_property
+    def rear_modes(self) -> QuarterCarModesResponse:
+        return quarter_car.modes_of(self.quarter_car("rear"))
+
+    def modes(self, axle: Axle) -> QuarterCarModesResponse:
+        return self.front_modes if axle == "front" else self.rear_modes
+
+    @cached_property
+    def full_car(self) -> FullCar:
+        return full_car.vehicle(_full_car(self.body).vehicle)
+
+
+def _quarter_cars(d: _Design) -> dict[str, Any]:
+    body, eq = d.body, d.equivalents_answer
+    return {
+        "front_quarter_car": d.modes("front"),
+        "rear_quarter_car": d.modes("rear"),
+        "front_frequency_response": quarter_car.frequency_response_of(
+            d.quarter_car("front"), frequency_request(body, eq, "front")
+        ),
+        "rear_frequency_response": quarter_car.frequency_response_of(
+            d.quarter_car("rear"), frequency_request(body, eq, "rear")
+        ),
+    }
+
+
+def _parameter_study(d: _Design) -> dict[str, Any]:
+    request = study_request(d.body, d.equivalents_answer)
+    axle = d.body.study.axle if d.body.study is not None else "front"
+    return {"parameter_study": quarter_car.parameter_study_of(d.quarter_car(axle), request)}
+
+
+def _pitch_bounce(d: _Design) -> dict[str, Any]:
+    vehicle = d.equivalents.pitch_bounce
+    return {"pitch_bounce": pitch_bounce.modes_of(vehicle, d.body.roll_frequency_hz)}
+
+
+_SECTIONS: dict[ReportSection, Callable[[_Design], dict[str, Any]]] = {
+    "equivalents": lambda d: {"equivalents": d.equivalents_answer},
+    "quarter_cars": _quarter_cars,
+    "pitch_bounce": _pitch_bounce,
+    "half_car_modes": lambda d: {"half_car_modes": half_car.modes_of(d.car)},
+    "wheelbase_filter": lambda d: {
+        "wheelbase_filter": pitch_bounce.wheelbase_filter_answer(wheelbase_request(d.body))
+    },
+    "half_car_response": lambda d: {
+        "half_car_response": half_car.frequency_response_of(
+            d.car, half_car_frequency_request(d.body)
+        )
+    },
+    "simulation": lambda d: {"simulation": half_car.simulate_of(d.car, simulation_request(d.body))},
+    "parameter_study": _parameter_study,
+    "random_response": lambda d: {
+        "random_response": half_car.random_response_of(d.car, random_request(d.body))
+    },
+    "limits": lambda d: {
+        "janeway": comfort.janeway(janeway_request()),
+        "iso2631": comfort.iso2631_boundaries(iso2631_request(d.body)),
+    },
+    "tires": lambda d: {
+        "front_tire": tire.nonuniformity(tire_request(d.body, d.modes("front"))),
+        "rear_tire": tire.nonuniformity(tire_request(d.body, d.modes("rear"))),
+    },
+    "ride_limit": lambda d: {
+        "ride_limiting_speed": half_car.ride_limiting_speed_of(
+            d.car, random_request(d.body, ride_limit=True)
+        )
+    },
+    "full_car_modes": lambda d: {"full_car_modes": full_car.modes_of(d.full_car)},
+    "full_car_response": lambda d: {
+        f"full_car_{inputs}": full_car.frequency_response_of(
+            d.full_car, full_car_frequency_request(d.body, inputs)
+        )
+        for inputs in FULL_CAR_INPUTS
+    },
+    "full_car_random_response": lambda d: {
+        "full_car_random_response": full_car.random_response_of(
+            d.full_car, full_car_random_request(d.body)
+        )
+    },
+    "full_car_simulation": lambda d: {
+        "full_car_simulation": full_car.simulate_of(d.full_car, full_car_simulation_request(d.body))
+    },
+}
+"""Each section's builder, in the report's order."""
+
+
+def report(body: HalfCarReportRequest, max_samples: int) -> HalfCarReport:
+    """The report of one design, within this server's simulation sample cap."""
+    if "simulation" in body.sections or "full_car_simulation" in body.sections:
+        half_car.check_samples(
+            body.simulation.duration_s,
+            body.simulation.time_step_s,
+            max_samples,
+            ("body", "simulation", "duration_s"),
+        )
+    design = _Design(body)
     wanted = set(body.sections)
     out: dict[str, Any] = {}
     refused: list[SectionRefusal] = []
-    cache: dict[str, Any] = {}
-
-    def once(key: str, compute: Callable[[], Any]) -> Any:
-        if key not in cache:
-            cache[key] = compute()
-        return cache[key]
-
-    def eq() -> HalfCarEquivalentsResponse:
-        result: HalfCarEquivalentsResponse = once(
-            "eq", lambda: answers.half_car_equivalents_answer(body.vehicle)
-        )
-        return result
-
-    def modes(axle: Axle) -> QuarterCarModesResponse:
-        result: QuarterCarModesResponse = once(
-            f"modes-{axle}",
-            lambda: answers.quarter_car_modes_answer(quarter_car_request(eq(), axle)),
-        )
-        return result
-
-    def section(name: ReportSection, fill: Callable[[], dict[str, Any]]) -> None:
+    for name, build in _SECTIONS.items():
         if name not in wanted:
-            return
+            continue
         try:
-            out.update(fill())
+            out.update(build(design))
         except (InputError, ValueError, ArithmeticError) as error:
             refused.append(_refusal(name, error))
-
-    section("equivalents", lambda: {"equivalents": eq()})
-    section(
-        "quarter_cars",
-        lambda: {
-            "front_quarter_car": modes("front"),
-            "rear_quarter_car": modes("rear"),
-            "front_frequency_response": answers.quarter_car_frequency_answer(
-                frequency_request(body, eq(), "front")
-            ),
-            "rear_frequency_response": answers.quarter_car_frequency_answer(
-                frequency_request(body, eq(), "rear")
-            ),
-        },
-    )
-    section(
-        "pitch_bounce",
-        lambda: {"pitch_bounce": answers.pitch_bounce_answer(pitch_bounce_request(body, eq()))},
-    )
-    section(
-        "half_car_modes",
-        lambda: {"half_car_modes": answers.half_car_modes_answer(body.vehicle)},
-    )
-    section(
-        "wheelbase_filter",
-        lambda: {"wheelbase_filter": answers.wheelbase_filter_answer(wheelbase_request(body))},
-    )
-    section(
-        "half_car_response",
-        lambda: {
-            "half_car_response": answers.half_car_frequency_answer(half_car_frequency_request(body))
-        },
-    )
-    section(
-        "simulation",
-        lambda: {"simulation": answers.simulation_answer(simulation_request(body))},
-    )
-    section(
-        "parameter_study",
-        lambda: {"parameter_study": answers.parameter_study_answer(study_request(body, eq()))},
-    )
-    section(
-        "random_response",
-        lambda: {"random_response": answers.half_car_random_answer(random_request(body))},
-    )
-    section(
-        "limits",
-        lambda: {
-            "janeway": answers.janeway_answer(janeway_request()),
-            "iso2631": answers.iso2631_answer(iso2631_request(body)),
-        },
-    )
-    section(
-        "tires",
-        lambda: {
-            "front_tire": answers.tire_answer(tire_request(body, modes("front"))),
-            "rear_tire": answers.tire_answer(tire_request(body, modes("rear"))),
-        },
-    )
-    section(
-        "ride_limit",
-        lambda: {
-            "ride_limiting_speed": answers.ride_limiting_speed_answer(
-                random_request(body, ride_limit=True)
-            )
-        },
-    )
-    section(
-        "full_car_modes",
-        lambda: {"full_car_modes": full_answers.modes_answer(_full_car(body).vehicle)},
-    )
-    section(
-        "full_car_response",
-        lambda: {
-            f"full_car_{inputs}": full_answers.frequency_answer(
-                full_car_frequency_request(body, inputs)
-            )
-            for inputs in FULL_CAR_INPUTS
-        },
-    )
-    section(
-        "full_car_random_response",
-        lambda: {
-            "full_car_random_response": full_answers.random_answer(full_car_random_request(body))
-        },
-    )
-    section(
-        "full_car_simulation",
-        lambda: {
-            "full_car_simulation": full_answers.simulation_answer(full_car_simulation_request(body))
-        },
-    )
     return HalfCarReport.model_construct(**out, refused=refused)

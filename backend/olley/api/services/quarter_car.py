@@ -1,0 +1,105 @@
+"""The quarter car: ``/quarter-car/modes``, ``/frequency-response``, ``/parameter-study`` and
+``/random-response``. Each answer has a ``*_of`` twin that takes the core's car, which the report
+calls with the car it converted once."""
+
+from __future__ import annotations
+
+from typing import cast
+
+from olley_shared.schemas.comfort import ComfortWords
+from olley_shared.schemas.quarter_car import (
+    QuarterCarFrequencyRequest,
+    QuarterCarFrequencyResponse,
+    QuarterCarModesResponse,
+    QuarterCarParameterStudyRequest,
+    QuarterCarParameterStudyResponse,
+    QuarterCarVehicle,
+)
+from olley_shared.schemas.random_response import QuarterCarRandomRequest, QuarterCarRandomResponse
+
+from olley.api.services import convert
+from olley.api.services import random_answers as parts
+from olley.api.services.convert import finite
+from olley.api.services.errors import InputError
+from olley.physics import random_response as core_random
+from olley.physics.quarter_car import (
+    QuarterCar,
+    parameter_study,
+    quarter_car_modes,
+    quarter_car_response,
+)
+
+
+def modes(body: QuarterCarVehicle) -> QuarterCarModesResponse:
+    """``POST /quarter-car/modes``."""
+    return modes_of(convert.quarter_car(body))
+
+
+def modes_of(car: QuarterCar) -> QuarterCarModesResponse:
+    return convert.quarter_car_modes(quarter_car_modes(car))
+
+
+def frequency_response(body: QuarterCarFrequencyRequest) -> QuarterCarFrequencyResponse:
+    """``POST /quarter-car/frequency-response``."""
+    return frequency_response_of(convert.quarter_car(body.vehicle), body)
+
+
+def frequency_response_of(
+    car: QuarterCar, body: QuarterCarFrequencyRequest
+) -> QuarterCarFrequencyResponse:
+    return convert.quarter_car_curves(quarter_car_response(car, convert.grid(body)))
+
+
+def parameter_study_answer(
+    body: QuarterCarParameterStudyRequest,
+) -> QuarterCarParameterStudyResponse:
+    """``POST /quarter-car/parameter-study``."""
+    return parameter_study_of(convert.quarter_car(body.vehicle), body)
+
+
+def parameter_study_of(
+    car: QuarterCar, body: QuarterCarParameterStudyRequest
+) -> QuarterCarParameterStudyResponse:
+    results = parameter_study(car, body.parameter, body.values, convert.grid(body))
+    return convert.quarter_car_study(body.parameter, body.values, results)
+
+
+def random_response(body: QuarterCarRandomRequest) -> QuarterCarRandomResponse:
+    """``POST /quarter-car/random-response``."""
+    car, road = convert.quarter_car(body.vehicle), convert.psd_model(body.road)
+    band = (body.n_min_cycles_per_m, body.n_max_cycles_per_m)
+    try:
+        r = core_random.quarter_car_random_response(
+            car, road, body.speed_m_s, band_cycles_per_m=band, points=body.points
+        )
+    except core_random.UndampedModeError as error:
+        raise InputError(("body", "vehicle", "damping_n_s_per_m"), str(error)) from None
+    curves = (
+        parts.curves(
+            r.frequency_hz,
+            r.road_psd_m2_s,
+            r.body_acceleration_psd,
+            r.suspension_travel_psd,
+            r.dynamic_tire_load_psd,
+        )
+        if body.include_psd
+        else None
+    )
+    return QuarterCarRandomResponse.model_construct(
+        body_acceleration_rms_m_s2=finite(r.body_acceleration_rms_m_s2, "body_acceleration"),
+        weighted_body_acceleration_rms_m_s2=finite(
+            r.weighted_body_acceleration_rms_m_s2, "weighted_body_acceleration"
+        ),
+        suspension_travel_rms_m=finite(r.suspension_travel_rms_m, "suspension_travel"),
+        dynamic_tire_load_rms_n=finite(r.dynamic_tire_load_rms_n, "dynamic_tire_load"),
+        static_tire_load_n=finite(r.static_tire_load_n, "static_tire_load_n"),
+        dynamic_to_static_load_ratio=finite(r.dynamic_to_static_load_ratio, "load ratio"),
+        lift_off_probability=finite(r.lift_off_probability, "lift_off_probability"),
+        comfort=cast(ComfortWords, r.comfort),
+        absorbed_power_w=finite(r.absorbed_power_w, "absorbed_power_w"),
+        third_octave=parts.third_octave(r.third_octave),
+        psd=curves,
+        ride_limiting_speed=parts.ride_limiting_speed(car, road, band)
+        if body.include_ride_limiting_speed
+        else None,
+    )

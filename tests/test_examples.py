@@ -1,6 +1,6 @@
 """Every script of ``examples/`` runs, as a user runs it (``python examples/NN_*.py``), and prints
 numbers that agree with independent references: the lecture's worked values, closed forms and
-equations of motion written out here (issue 12 item 5, issue 14 part 3)."""
+equations of motion written out here."""
 
 from __future__ import annotations
 
@@ -71,7 +71,7 @@ def test_the_design_sweep_example_prints_the_best_design(api_url: str) -> None:
     assert float(best.group(2)) <= 15.0 and float(optimum.group(2)) <= 15.0 + 0.05
 
 
-# --- 01 to 04 (issue 14 part 3) ---------------------------------------------------------------
+# --- 01 to 04 ----------------------------------------------------------------------------------
 
 # MECA0525 "Comfort and road holding", quarter-car worked example, and the damper of the API's
 # "lecture-damped" example that the scripts use.

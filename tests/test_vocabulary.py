@@ -1,4 +1,4 @@
-"""The shared vocabulary (issue 11): each name and cap is defined once, and the schemas, the core
+"""The shared vocabulary: each name and cap is defined once, and the schemas, the core
 and the dashboard use that one definition."""
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""``POST /api/v1/comfort/evaluate`` at the lowest accepted rate, 50 Hz (issue 10, defect 6).
+"""``POST /api/v1/comfort/evaluate`` at the lowest accepted rate, 50 Hz.
 
 The references are independent of the core: the ISO 2631-1:1997 Table 3 weighting factors, the
 closed form of a sine's VDV, and the absorbed-power transfer function written out here.

@@ -1,4 +1,4 @@
-"""Every invalid request of issue 3 gets a 422 whose message names the field, unit and bound.
+"""Every invalid request gets a 422 whose message names the field, unit and bound.
 
 Each case posts a body (as raw bytes where Python's JSON encoder would refuse it) and checks the
 status, that the answer is strict JSON (no NaN/Infinity) in the ErrorResponse shape, and that

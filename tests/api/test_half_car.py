@@ -137,7 +137,7 @@ def test_simulation_csv(client: TestClient) -> None:
 
 
 def test_simulation_is_the_cores_with_its_extremes(client: TestClient) -> None:
-    # Issue 10: the API answers the core's exact response (here a 5 cm × 0.1 m bump at 50 m/s,
+    # The API answers the core's exact response (here a 5 cm × 0.1 m bump at 50 m/s,
     # 2 ms long, shorter than the 5 ms step) with the extremes and lift-off times between the
     # samples; the physics tests check the core against solve_ivp on the continuous road.
     road = {"kind": "bump", "height_m": 0.05, "length_m": 0.1, "start_m": 2.0}
@@ -272,7 +272,7 @@ def test_equivalents_reject_a_bad_vehicle(client: TestClient) -> None:
 
 
 def test_a_random_road_of_a_psd_model(client: TestClient) -> None:
-    # Issue 11: a random road can be of any road PSD model, so the dashboard's power-law road
+    # A random road can be of any road PSD model, so the dashboard's power-law road
     # is one request. The same class as a model gives the same road as its letter (same seed).
     base = {"vehicle": LECTURE_HALF_CAR, "speed_m_s": 15.0, "duration_s": 1.0}
     by_class = {"kind": "random", "road_class": "D", "seed": 4, "length_m": 60.0}

@@ -1,4 +1,4 @@
-"""``POST /api/v1/half-car/report`` (issue 11): each section equals its single endpoint's answer
+"""``POST /api/v1/half-car/report``: each section equals its single endpoint's answer
 for the same input, section by section; sections pick the parts; refusals are per section."""
 
 from __future__ import annotations

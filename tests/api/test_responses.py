@@ -3,7 +3,8 @@
 from __future__ import annotations
 
 import pytest
-from olley.api.responses import csv_text, preferred_media_type
+from olley.api.responses import preferred_media_type
+from olley.api.services.csv_text import csv_text
 
 
 @pytest.mark.parametrize(

@@ -1,4 +1,4 @@
-"""Issue 12, foreground design sweeps: ``POST /api/v1/quarter-car/sweep`` and ``/half-car/sweep``.
+"""Foreground design sweeps: ``POST /api/v1/quarter-car/sweep`` and ``/half-car/sweep``.
 
 The reference values come from the app's own single-design endpoints,
 ``/quarter-car/random-response`` and ``/half-car/random-response`` (themselves tested against

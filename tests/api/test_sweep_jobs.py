@@ -1,4 +1,4 @@
-"""Issue 12, background sweeps: ``"run": "background"``, ``/api/v1/jobs/{id}`` and its result.
+"""Background sweeps: ``"run": "background"``, ``/api/v1/jobs/{id}`` and its result.
 
 The reference of a background job's answer is the foreground answer of the same request (the
 in-process numpy path, itself checked design by design against the single-design random-response

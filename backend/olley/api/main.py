@@ -30,9 +30,8 @@ from olley.api.routes import (
     pitch_bounce,
     presets,
     quarter_car,
-    random_response,
     road,
-    sweep,
+    sweeps,
     tire,
     wheelbase,
 )
@@ -50,8 +49,7 @@ ROUTERS: list[APIRouter] = [
     road.router,
     tire.router,
     comfort.router,
-    random_response.router,
-    sweep.router,
+    sweeps.router,
     jobs.router,
 ]
 """The router registry: one router per capability, mounted under /api/v1 in this order."""

@@ -1,4 +1,4 @@
-"""Human response to vibration (issue 5): ISO 2631-1 weightings, Janeway limits, evaluation."""
+"""Human response to vibration: ISO 2631-1 weightings, Janeway limits, evaluation."""
 
 from __future__ import annotations
 

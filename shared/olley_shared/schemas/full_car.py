@@ -1,4 +1,4 @@
-"""Full car with roll (7 dof, issue 13): the vehicle, its modes and equivalents, its responses.
+"""Full car with roll (7 dof): the vehicle, its modes and equivalents, its responses.
 
 The names are pinned: scripts rely on them. Each axle holds the values of one wheel (where the
 half car's axles hold both wheels); ``/full-car/equivalents`` gives the half car of a full car.

@@ -1,8 +1,8 @@
 """Half car (4 dof: bounce, pitch, front and rear wheel hop): modes, frequency response and
-time-domain simulation over a road input (issue 3, half-car endpoints of Olley's design).
+time-domain simulation over a road input.
 
 Road inputs are a discriminated union on ``kind``: ``"bump"``, ``"pothole"``, ``"step"``,
-``"sine"``, ``"samples"`` or ``"random"`` (an ISO 8608 class with a seed, issue 5).
+``"sine"``, ``"samples"`` or ``"random"`` (an ISO 8608 class with a seed).
 """
 
 from __future__ import annotations
@@ -321,7 +321,7 @@ class SamplesRoad(ApiModel):
 
 
 class RandomRoad(ApiModel):
-    """A random road synthesised with a seed (issue 5): of an ISO 8608 class (``road_class``) or
+    """A random road synthesised with a seed: of an ISO 8608 class (``road_class``) or
     of any road PSD model (``psd``, e.g. a power law); give one of the two.
 
     The profile (inverse FFT with random phases, 0.01 cycle/m up to min(10, 1/(2 step)))

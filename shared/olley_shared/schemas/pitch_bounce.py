@@ -1,4 +1,4 @@
-"""Pitch-bounce model (2 dof, Wong Fig 7.7) and Olley's rules (issue 3 contract)."""
+"""Pitch-bounce model (2 dof, Wong Fig 7.7) and Olley's rules."""
 
 from __future__ import annotations
 

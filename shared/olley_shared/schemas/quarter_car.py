@@ -1,4 +1,4 @@
-"""Quarter car (2 dof): modes, frequency response and parameter studies (issue 3 contract)."""
+"""Quarter car (2 dof): modes, frequency response and parameter studies."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Random response on a road PSD (issue 5): quarter car and half car at constant speed."""
+"""Random response on a road PSD: quarter car and half car at constant speed."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""``POST /api/v1/half-car/report``: the whole picture of one design in one request (issue 11).
+"""``POST /api/v1/half-car/report``: the whole picture of one design in one request.
 
 Each section of the answer is the answer of a single endpoint for the request that the report's
 input implies (e.g. ``front_quarter_car`` is ``/quarter-car/modes`` of the front axle's quarter
@@ -74,7 +74,7 @@ REPORT_SECTIONS: Final[tuple[ReportSection, ...]] = get_args(ReportSection)
 FULL_CAR_SECTIONS: Final[tuple[ReportSection, ...]] = tuple(
     s for s in REPORT_SECTIONS if s.startswith("full_car_")
 )
-"""The sections of the full car (issue 13): they need the request's ``full_car``."""
+"""The sections of the full car: they need the request's ``full_car``."""
 HALF_CAR_SECTIONS: Final[tuple[ReportSection, ...]] = tuple(
     s for s in REPORT_SECTIONS if s not in FULL_CAR_SECTIONS
 )
@@ -227,7 +227,7 @@ class ReportRandom(RandomBand):
 
 
 class ReportFullCar(ApiModel):
-    """The full car of a report (issue 13): its own vehicle, and what only it has (the tracks a
+    """The full car of a report: its own vehicle, and what only it has (the tracks a
     road is under, the coherence of two random tracks, a seat off the centre line)."""
 
     vehicle: FullCarVehicle = Field(

@@ -1,4 +1,4 @@
-"""Road roughness (issue 5, "Road profile"): PSD models, ISO 8608 classes, profiles, classification.
+"""Road roughness (lecture "Road profile"): PSD models, ISO 8608 classes, profiles, classification.
 
 A PSD model is a discriminated union on ``kind``:
 

@@ -1,4 +1,4 @@
-"""Design sweeps (issue 12): grids of designs on a road PSD, the comfort–road-holding Pareto front,
+"""Design sweeps: grids of designs on a road PSD, the comfort–road-holding Pareto front,
 constraints, the best design and a continuous optimum, for the quarter and the half car.
 
 ``POST /api/v1/quarter-car/sweep`` and ``POST /api/v1/half-car/sweep``. The names are pinned:

@@ -1,4 +1,4 @@
-"""Tire and wheel non-uniformities (issue 5, lecture "Wheels and tires")."""
+"""Tire and wheel non-uniformities (lecture "Wheels and tires")."""
 
 from __future__ import annotations
 

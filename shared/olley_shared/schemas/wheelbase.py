@@ -1,4 +1,4 @@
-"""Wheelbase filtering (Gillespie Fig 5.29): bounce and pitch excitation gains (issue 3)."""
+"""Wheelbase filtering (Gillespie Fig 5.29): bounce and pitch excitation gains."""
 
 from __future__ import annotations
 

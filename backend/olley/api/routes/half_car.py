@@ -22,6 +22,7 @@ from olley_shared.schemas.half_car import (
     HalfCarSimulationResponse,
     HalfCarVehicle,
 )
+from olley_shared.schemas.random_response import HalfCarRandomRequest, HalfCarRandomResponse
 from olley_shared.schemas.report import HalfCarReport, HalfCarReportRequest
 
 from olley.api.deps import MediaTypeDep, SettingsDep
@@ -116,6 +117,61 @@ def frequency_response(
     return curve_response(half_car.frequency_response(body), media)
 
 
+_SIMULATE_EXAMPLES = {
+    "bump": {
+        "summary": "Lecture half car over a 5 cm, 0.5 m bump at 10 m/s",
+        "value": {
+            "vehicle": LECTURE_HALF_CAR,
+            "road": {"kind": "bump", "height_m": 0.05, "length_m": 0.5, "start_m": 5.0},
+            "speed_m_s": 10.0,
+            "duration_s": 3.0,
+            "time_step_s": 0.005,
+        },
+    },
+    "step": {
+        "summary": "Lecture half car up a 3 cm step at 15 m/s, rising over a tire's "
+        "contact length (0.1 m)",
+        "value": {
+            "vehicle": LECTURE_HALF_CAR,
+            "road": {
+                "kind": "step",
+                "height_m": 0.03,
+                "start_m": 5.0,
+                "rise_length_m": 0.1,
+            },
+            "speed_m_s": 15.0,
+            "duration_s": 3.0,
+            "time_step_s": 0.005,
+        },
+    },
+    "sine": {
+        "summary": "Lecture half car on a 10 m sine road at 10 m/s (1 Hz)",
+        "value": {
+            "vehicle": LECTURE_HALF_CAR,
+            "road": {"kind": "sine", "amplitude_m": 0.01, "wavelength_m": 10.0},
+            "speed_m_s": 10.0,
+            "duration_s": 5.0,
+            "time_step_s": 0.005,
+        },
+    },
+    "samples": {
+        "summary": "A sampled profile: a 2 cm ramp up then down",
+        "value": {
+            "vehicle": LECTURE_HALF_CAR,
+            "road": {
+                "kind": "samples",
+                "distance_m": [0.0, 5.0, 6.0, 7.0],
+                "elevation_m": [0.0, 0.0, 0.02, 0.0],
+            },
+            "speed_m_s": 10.0,
+            "duration_s": 2.0,
+            "time_step_s": 0.005,
+        },
+    },
+}
+"""The /docs examples of ``/half-car/simulate``: a bump, a step, a sine and a sampled profile."""
+
+
 @router.post(
     "/simulate",
     response_model=HalfCarSimulationResponse,
@@ -125,60 +181,7 @@ def frequency_response(
 def simulate(
     body: Annotated[
         HalfCarSimulationRequest,
-        Body(
-            openapi_examples={
-                "bump": {
-                    "summary": "Lecture half car over a 5 cm, 0.5 m bump at 10 m/s",
-                    "value": {
-                        "vehicle": LECTURE_HALF_CAR,
-                        "road": {"kind": "bump", "height_m": 0.05, "length_m": 0.5, "start_m": 5.0},
-                        "speed_m_s": 10.0,
-                        "duration_s": 3.0,
-                        "time_step_s": 0.005,
-                    },
-                },
-                "step": {
-                    "summary": "Lecture half car up a 3 cm step at 15 m/s, rising over a tire's "
-                    "contact length (0.1 m)",
-                    "value": {
-                        "vehicle": LECTURE_HALF_CAR,
-                        "road": {
-                            "kind": "step",
-                            "height_m": 0.03,
-                            "start_m": 5.0,
-                            "rise_length_m": 0.1,
-                        },
-                        "speed_m_s": 15.0,
-                        "duration_s": 3.0,
-                        "time_step_s": 0.005,
-                    },
-                },
-                "sine": {
-                    "summary": "Lecture half car on a 10 m sine road at 10 m/s (1 Hz)",
-                    "value": {
-                        "vehicle": LECTURE_HALF_CAR,
-                        "road": {"kind": "sine", "amplitude_m": 0.01, "wavelength_m": 10.0},
-                        "speed_m_s": 10.0,
-                        "duration_s": 5.0,
-                        "time_step_s": 0.005,
-                    },
-                },
-                "samples": {
-                    "summary": "A sampled profile: a 2 cm ramp up then down",
-                    "value": {
-                        "vehicle": LECTURE_HALF_CAR,
-                        "road": {
-                            "kind": "samples",
-                            "distance_m": [0.0, 5.0, 6.0, 7.0],
-                            "elevation_m": [0.0, 0.0, 0.02, 0.0],
-                        },
-                        "speed_m_s": 10.0,
-                        "duration_s": 2.0,
-                        "time_step_s": 0.005,
-                    },
-                },
-            }
-        ),
+        Body(openapi_examples=_SIMULATE_EXAMPLES),
     ],
     settings: SettingsDep,
     media: MediaTypeDep,
@@ -281,3 +284,51 @@ def report(
     and the others are answered. ``ride_limit`` (a search over speeds) takes the longest: the
     dashboard asks for it in a second request once the sliders rest."""
     return json_response(reports.report(body, settings.max_simulation_samples))
+
+
+@router.post(
+    "/random-response",
+    tags=["random response"],
+    response_model=HalfCarRandomResponse,
+    responses=ERROR_RESPONSES,
+    summary="Half car on a road PSD, rear input delayed by L/V",
+)
+def random_response(
+    body: Annotated[
+        HalfCarRandomRequest,
+        Body(
+            openapi_examples={
+                "lecture-class-c": {
+                    "summary": "Lecture half car on an ISO 8608 class C road at 20 m/s, seat at "
+                    "the CG",
+                    "value": {
+                        "vehicle": LECTURE_HALF_CAR,
+                        "road": {"kind": "iso8608", "road_class": "C"},
+                        "speed_m_s": 20.0,
+                        "seat_position_m": 0.0,
+                    },
+                },
+                "power-law-psd": {
+                    "summary": "Power-law road (G = 1e-6 m³ at n0 = 1, p = 2.5), driver 0.3 m "
+                    "ahead of the CG, PSDs of both axles",
+                    "value": {
+                        "vehicle": LECTURE_HALF_CAR,
+                        "road": {
+                            "kind": "power_law",
+                            "g_m3": 1e-6,
+                            "n0_cycles_per_m": 1.0,
+                            "p1": 2.5,
+                        },
+                        "speed_m_s": 25.0,
+                        "seat_position_m": 0.3,
+                        "points": 400,
+                        "include_psd": True,
+                    },
+                },
+            }
+        ),
+    ],
+) -> Response:
+    """S_y = |H_f + H_r e^{−jωL/V}|² S(f) (the rear wheel follows the front one); seat comfort
+    and road holding per axle."""
+    return json_response(half_car.random_response(body))

@@ -17,6 +17,7 @@ from olley_shared.schemas.quarter_car import (
     QuarterCarParameterStudyResponse,
     QuarterCarVehicle,
 )
+from olley_shared.schemas.random_response import QuarterCarRandomRequest, QuarterCarRandomResponse
 
 from olley.api.deps import MediaTypeDep
 from olley.api.responses import (
@@ -151,3 +152,47 @@ def _long_format(response: QuarterCarParameterStudyResponse) -> dict[str, list[o
         for name, values in curves.items():
             columns.setdefault(name, []).extend(values)
     return columns
+
+
+@router.post(
+    "/random-response",
+    tags=["random response"],
+    response_model=QuarterCarRandomResponse,
+    responses=ERROR_RESPONSES,
+    summary="Quarter car on a road PSD: r.m.s. comfort and road-holding figures",
+)
+def random_response(
+    body: Annotated[
+        QuarterCarRandomRequest,
+        Body(
+            openapi_examples={
+                "lecture-class-c": {
+                    "summary": "Lecture quarter car (ζ ≈ 0.3), ISO 8608 class C road, 20 m/s",
+                    "value": {
+                        "vehicle": _LECTURE_DAMPED,
+                        "road": {"kind": "iso8608", "road_class": "C"},
+                        "speed_m_s": 20.0,
+                    },
+                },
+                "lecture-class-e-psd": {
+                    "summary": "Class E road: PSDs and the ride-limiting speed (6 W) too",
+                    "value": {
+                        "vehicle": _LECTURE_DAMPED,
+                        "road": {"kind": "iso8608", "road_class": "E"},
+                        "speed_m_s": 15.0,
+                        "points": 400,
+                        "include_psd": True,
+                        "include_ride_limiting_speed": True,
+                    },
+                },
+            }
+        ),
+    ],
+) -> Response:
+    """S_y = |H_y|² S(f), S(f) = S(n = f/V)/V, integrated over the band (default 0.01–10
+    cycle/m) in closed form on ISO 8608 roads and flat parts (a trapezoid rule refined at each
+    resonance for other slopes), so the r.m.s. values do not depend on ``points`` and equal a
+    sweep's (`/quarter-car/sweep`) for the same design; lift-off probability Φ(−F_static/σ_F)
+    for a Gaussian tire load. An undamped car (damping 0, the default) has an unbounded r.m.s.
+    response: 422."""
+    return json_response(quarter_car.random_response(body))

@@ -34,8 +34,8 @@ from olley_shared.vocabulary import (
 from olley.api.config import Settings
 from olley.api.jobs import runner
 from olley.api.jobs.plan import SweepPlan
-from olley.api.responses import csv_text
 from olley.api.services import convert
+from olley.api.services.csv_text import csv_text
 from olley.api.services.errors import InputError
 from olley.physics import random_response as core_random
 from olley.physics import sweeps as core_sweeps

@@ -6,11 +6,12 @@ half car's axles hold both wheels); ``/full-car/equivalents`` gives the half car
 
 from __future__ import annotations
 
-from typing import Any, Self
+from typing import Any, Self, cast
 
 from pydantic import ConfigDict, Field, create_model, model_validator
 from pydantic.config import JsonDict
 
+from olley_shared import lecture_vehicles
 from olley_shared.schemas.comfort import ComfortWords
 from olley_shared.schemas.common import ApiModel, FrequencyGrid, curve, phase, quantity
 from olley_shared.schemas.half_car import (
@@ -31,32 +32,10 @@ from olley_shared.vocabulary import (
     Tracks,
 )
 
-LECTURE_FULL_CAR: JsonDict = {
-    "sprung_mass_kg": 1200.0,
-    "pitch_radius_of_gyration_m": 1.2,
-    "roll_radius_of_gyration_m": 0.55,
-    "front_axle_to_cg_m": 1.15,
-    "rear_axle_to_cg_m": 1.45,
-    "front_track_m": 1.50,
-    "rear_track_m": 1.48,
-    "front": {
-        "unsprung_mass_kg": 40.0,
-        "spring_rate_n_per_m": 22_000.0,
-        "damping_n_s_per_m": 1_500.0,
-        "tire_rate_n_per_m": 200_000.0,
-        "tire_damping_n_s_per_m": 0.0,
-        "anti_roll_bar_rate_n_m_per_rad": 15_000.0,
-    },
-    "rear": {
-        "unsprung_mass_kg": 38.0,
-        "spring_rate_n_per_m": 26_000.0,
-        "damping_n_s_per_m": 1_400.0,
-        "tire_rate_n_per_m": 200_000.0,
-        "tire_damping_n_s_per_m": 0.0,
-        "anti_roll_bar_rate_n_m_per_rad": 5_000.0,
-    },
-}
-"""A compact sedan's corners (per wheel), the example of /docs."""
+LECTURE_FULL_CAR: JsonDict = cast(JsonDict, lecture_vehicles.LECTURE_FULL_CAR)
+"""A compact sedan's corners (per wheel), the example of /docs.
+
+The dictionary of :mod:`olley_shared.lecture_vehicles` (plain data, no pydantic)."""
 
 
 class FullCarAxle(ApiModel):

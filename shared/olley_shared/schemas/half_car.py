@@ -8,11 +8,12 @@ Road inputs are a discriminated union on ``kind``: ``"bump"``, ``"pothole"``, ``
 from __future__ import annotations
 
 import itertools
-from typing import Annotated, Literal
+from typing import Annotated, Literal, cast
 
 from pydantic import ConfigDict, Field, ValidationInfo, field_validator, model_validator
 from pydantic.config import JsonDict
 
+from olley_shared import lecture_vehicles
 from olley_shared.schemas.common import (
     ApiModel,
     FrequencyGrid,
@@ -31,28 +32,11 @@ from olley_shared.vocabulary import (
     RoadClass,
 )
 
-LECTURE_HALF_CAR: JsonDict = {
-    "sprung_mass_kg": 2120.0,
-    "pitch_radius_of_gyration_m": 1.33,
-    "front_axle_to_cg_m": 1.267,
-    "rear_axle_to_cg_m": 1.548,
-    "front": {
-        "unsprung_mass_kg": 80.0,
-        "spring_rate_n_per_m": 38_356.0,
-        "damping_n_s_per_m": 4_000.0,
-        "tire_rate_n_per_m": 400_000.0,
-        "tire_damping_n_s_per_m": 0.0,
-    },
-    "rear": {
-        "unsprung_mass_kg": 80.0,
-        "spring_rate_n_per_m": 41_989.0,
-        "damping_n_s_per_m": 3_800.0,
-        "tire_rate_n_per_m": 400_000.0,
-        "tire_damping_n_s_per_m": 0.0,
-    },
-}
+LECTURE_HALF_CAR: JsonDict = cast(JsonDict, lecture_vehicles.LECTURE_HALF_CAR)
 """The lecture's pitch-bounce example completed into a half car (see the preset's sources):
-springs chosen so that spring and tire in series give the lecture's ride rates 35/38 kN/m."""
+springs chosen so that spring and tire in series give the lecture's ride rates 35/38 kN/m.
+
+The dictionary of :mod:`olley_shared.lecture_vehicles` (plain data, no pydantic)."""
 
 
 class Axle(ApiModel):

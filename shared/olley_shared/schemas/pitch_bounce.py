@@ -2,22 +2,18 @@
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import Literal, cast
 
 from pydantic import ConfigDict, Field
 from pydantic.config import JsonDict
 
+from olley_shared import lecture_vehicles
 from olley_shared.schemas.common import ApiModel, quantity
 
-LECTURE_PITCH_BOUNCE: JsonDict = {
-    "sprung_mass_kg": 2120.0,
-    "pitch_radius_of_gyration_m": 1.33,
-    "front_axle_to_cg_m": 1.267,
-    "rear_axle_to_cg_m": 1.548,
-    "front_ride_rate_n_per_m": 35_000.0,
-    "rear_ride_rate_n_per_m": 38_000.0,
-}
-"""The lecture's pitch-bounce worked example (0.89 Hz and 1.04 Hz; l0 −2.095 m and +0.844 m)."""
+LECTURE_PITCH_BOUNCE: JsonDict = cast(JsonDict, lecture_vehicles.LECTURE_PITCH_BOUNCE)
+"""The lecture's pitch-bounce worked example (0.89 Hz and 1.04 Hz; l0 −2.095 m and +0.844 m).
+
+The dictionary of :mod:`olley_shared.lecture_vehicles` (plain data, no pydantic)."""
 
 
 class PitchBounceVehicle(ApiModel):

@@ -2,11 +2,12 @@
 
 from __future__ import annotations
 
-from typing import Annotated
+from typing import Annotated, cast
 
 from pydantic import ConfigDict, Field, ValidationInfo, field_validator
 from pydantic.config import JsonDict
 
+from olley_shared import lecture_vehicles
 from olley_shared.schemas.common import ApiModel, FrequencyGrid, curve, phase, quantity
 from olley_shared.vocabulary import QuarterCarParameter
 
@@ -15,15 +16,10 @@ MAX_STUDY_VALUES = 20
 MAX_STUDY_POINTS = 40_000
 """Largest number of values × grid points in a parameter study (bounds the answer's size)."""
 
-LECTURE_QUARTER_CAR: JsonDict = {
-    "sprung_mass_kg": 1814.0,
-    "unsprung_mass_kg": 181.0,
-    "spring_rate_n_per_m": 88_000.0,
-    "tire_rate_n_per_m": 704_000.0,
-    "damping_n_s_per_m": 0.0,
-    "tire_damping_n_s_per_m": 0.0,
-}
-"""The lecture's quarter-car worked example (1.044 Hz body, 10.53 Hz wheel hop)."""
+LECTURE_QUARTER_CAR: JsonDict = cast(JsonDict, lecture_vehicles.LECTURE_QUARTER_CAR)
+"""The lecture's quarter-car worked example (1.044 Hz body, 10.53 Hz wheel hop).
+
+The dictionary of :mod:`olley_shared.lecture_vehicles` (plain data, no pydantic)."""
 
 
 class QuarterCarVehicle(ApiModel):

@@ -20,7 +20,9 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from olley_shared.schemas.common import FrequencyGrid
+from olley_shared.schemas.full_car import FullCarAxle, FullCarVehicle
 from olley_shared.schemas.half_car import (
+    Axle,
     BumpRoad,
     HalfCarEquivalentsResponse,
     HalfCarFrequencyResponse,
@@ -56,6 +58,7 @@ from olley_shared.schemas.road import Iso8608Model, PsdModel
 from olley_shared.schemas.wheelbase import WheelbaseFilterResponse
 from olley_shared.vocabulary import QuarterCarParameter
 
+from olley.physics import full_car as core_full_car
 from olley.physics import half_car as core_half_car
 from olley.physics import pitch_bounce as core_pitch_bounce
 from olley.physics import quarter_car as core_quarter_car
@@ -234,22 +237,82 @@ def quarter_car_vehicle(car: core_quarter_car.QuarterCar) -> QuarterCarVehicle:
     )
 
 
+def pitch_bounce_vehicle_out(vehicle: core_pitch_bounce.PitchBounceVehicle) -> PitchBounceVehicle:
+    """The schema's pitch-bounce vehicle of the core's."""
+    return PitchBounceVehicle(
+        sprung_mass_kg=finite(vehicle.sprung_mass_kg, "sprung_mass_kg"),
+        pitch_radius_of_gyration_m=finite(
+            vehicle.pitch_radius_of_gyration_m, "pitch_radius_of_gyration_m"
+        ),
+        front_axle_to_cg_m=finite(vehicle.front_axle_to_cg_m, "front_axle_to_cg_m"),
+        rear_axle_to_cg_m=finite(vehicle.rear_axle_to_cg_m, "rear_axle_to_cg_m"),
+        front_ride_rate_n_per_m=finite(vehicle.front_ride_rate_n_per_m, "front_ride_rate_n_per_m"),
+        rear_ride_rate_n_per_m=finite(vehicle.rear_ride_rate_n_per_m, "rear_ride_rate_n_per_m"),
+    )
+
+
+def _axle(axle: core_half_car.Axle) -> Axle:
+    return Axle(
+        unsprung_mass_kg=finite(axle.unsprung_mass_kg, "unsprung_mass_kg"),
+        spring_rate_n_per_m=finite(axle.spring_rate_n_per_m, "spring_rate_n_per_m"),
+        damping_n_s_per_m=finite(axle.damping_n_s_per_m, "damping_n_s_per_m"),
+        tire_rate_n_per_m=finite(axle.tire_rate_n_per_m, "tire_rate_n_per_m"),
+        tire_damping_n_s_per_m=finite(axle.tire_damping_n_s_per_m, "tire_damping_n_s_per_m"),
+    )
+
+
+def half_car_vehicle(car: core_half_car.HalfCar) -> HalfCarVehicle:
+    """The schema's half car of the core's (axle totals)."""
+    return HalfCarVehicle(
+        sprung_mass_kg=finite(car.sprung_mass_kg, "sprung_mass_kg"),
+        pitch_radius_of_gyration_m=finite(
+            car.pitch_radius_of_gyration_m, "pitch_radius_of_gyration_m"
+        ),
+        front_axle_to_cg_m=finite(car.front_axle_to_cg_m, "front_axle_to_cg_m"),
+        rear_axle_to_cg_m=finite(car.rear_axle_to_cg_m, "rear_axle_to_cg_m"),
+        front=_axle(car.front),
+        rear=_axle(car.rear),
+    )
+
+
+def _full_car_axle(axle: core_full_car.FullCarAxle) -> FullCarAxle:
+    return FullCarAxle(
+        unsprung_mass_kg=finite(axle.unsprung_mass_kg, "unsprung_mass_kg"),
+        spring_rate_n_per_m=finite(axle.spring_rate_n_per_m, "spring_rate_n_per_m"),
+        damping_n_s_per_m=finite(axle.damping_n_s_per_m, "damping_n_s_per_m"),
+        tire_rate_n_per_m=finite(axle.tire_rate_n_per_m, "tire_rate_n_per_m"),
+        tire_damping_n_s_per_m=finite(axle.tire_damping_n_s_per_m, "tire_damping_n_s_per_m"),
+        anti_roll_bar_rate_n_m_per_rad=finite(
+            axle.anti_roll_bar_rate_n_m_per_rad, "anti_roll_bar_rate_n_m_per_rad"
+        ),
+    )
+
+
+def full_car_vehicle(car: core_full_car.FullCar) -> FullCarVehicle:
+    """The schema's full car of the core's (per-wheel axles)."""
+    return FullCarVehicle(
+        sprung_mass_kg=finite(car.sprung_mass_kg, "sprung_mass_kg"),
+        pitch_radius_of_gyration_m=finite(
+            car.pitch_radius_of_gyration_m, "pitch_radius_of_gyration_m"
+        ),
+        roll_radius_of_gyration_m=finite(
+            car.roll_radius_of_gyration_m, "roll_radius_of_gyration_m"
+        ),
+        front_axle_to_cg_m=finite(car.front_axle_to_cg_m, "front_axle_to_cg_m"),
+        rear_axle_to_cg_m=finite(car.rear_axle_to_cg_m, "rear_axle_to_cg_m"),
+        front_track_m=finite(car.front_track_m, "front_track_m"),
+        rear_track_m=finite(car.rear_track_m, "rear_track_m"),
+        front=_full_car_axle(car.front),
+        rear=_full_car_axle(car.rear),
+    )
+
+
 def half_car_equivalents(result: core_half_car.HalfCarEquivalents) -> HalfCarEquivalentsResponse:
     """Response of ``/half-car/equivalents``."""
-    pb = result.pitch_bounce
     return HalfCarEquivalentsResponse(
         front_quarter_car=quarter_car_vehicle(result.front_quarter_car),
         rear_quarter_car=quarter_car_vehicle(result.rear_quarter_car),
-        pitch_bounce=PitchBounceVehicle(
-            sprung_mass_kg=finite(pb.sprung_mass_kg, "sprung_mass_kg"),
-            pitch_radius_of_gyration_m=finite(
-                pb.pitch_radius_of_gyration_m, "pitch_radius_of_gyration_m"
-            ),
-            front_axle_to_cg_m=finite(pb.front_axle_to_cg_m, "front_axle_to_cg_m"),
-            rear_axle_to_cg_m=finite(pb.rear_axle_to_cg_m, "rear_axle_to_cg_m"),
-            front_ride_rate_n_per_m=finite(pb.front_ride_rate_n_per_m, "front_ride_rate_n_per_m"),
-            rear_ride_rate_n_per_m=finite(pb.rear_ride_rate_n_per_m, "rear_ride_rate_n_per_m"),
-        ),
+        pitch_bounce=pitch_bounce_vehicle_out(result.pitch_bounce),
     )
 
 

@@ -28,12 +28,6 @@ from matplotlib.ticker import LogLocator, NullFormatter, ScalarFormatter
 from numpy.typing import ArrayLike, NDArray
 from olley_shared.vocabulary import QuarterCarParameter
 
-from olley.lecture.vehicles import (
-    QUARTER_CAR_DAMPING_RATIO,
-    lecture_half_car,
-    lecture_pitch_bounce,
-    lecture_quarter_car,
-)
 from olley.physics import comfort, road_psd, sdof, tire_nonuniformity, wheelbase
 from olley.physics.grid import frequency_grid
 from olley.physics.half_car import HalfCar, half_car_modes
@@ -48,6 +42,12 @@ from olley.physics.quarter_car import (
 )
 from olley.physics.roads import CosineBump
 from olley.physics.simulation import simulate_half_car
+from olley.vehicles.lecture import (
+    QUARTER_CAR_DAMPING_RATIO,
+    lecture_half_car,
+    lecture_pitch_bounce,
+    lecture_quarter_car,
+)
 
 FloatArray = NDArray[np.float64]
 Cell = float | int | str

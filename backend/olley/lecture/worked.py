@@ -23,11 +23,11 @@ from collections.abc import Sequence
 from dataclasses import asdict, dataclass
 from decimal import Decimal
 
-from olley.lecture.vehicles import lecture_pitch_bounce, lecture_quarter_car
 from olley.physics.olley_rules import olley_rules, ride_frequency_balance
 from olley.physics.pitch_bounce import pitch_bounce_modes
 from olley.physics.quarter_car import quarter_car_modes, undamped_frequencies_rad_s2
 from olley.physics.sdof import series_rate_n_per_m
+from olley.vehicles.lecture import lecture_pitch_bounce, lecture_quarter_car
 
 CHARACTERISTIC_EQUATION_NOTE = (
     "With z = Z cos ωt and θ = Θ cos ωt the equations of motion give "

@@ -6,7 +6,6 @@ import math
 
 import numpy as np
 import pytest
-from olley.api.services.presets import PRESETS
 from olley.physics.half_car import Axle, HalfCar
 from olley.physics.quarter_car import QuarterCar, quarter_car_state_space
 from olley.physics.random_response import (
@@ -20,8 +19,7 @@ from olley.physics.random_response import (
 from olley.physics.road_psd import iso8608_psd, synthesize_profile
 from olley.physics.roads import SampledProfile
 from olley.physics.simulation import simulate_half_car
-from olley_shared.schemas.half_car import HalfCarVehicle
-from olley_shared.schemas.presets import Preset
+from olley.vehicles import PRESETS, Preset
 from olley_shared.vocabulary import NOMINAL_CENTRES_HZ
 from scipy import integrate, linalg, signal, stats
 
@@ -137,24 +135,15 @@ def _half_figures(car: HalfCar, points: int) -> list[float]:
     ]
 
 
-def _core_half_car(vehicle: HalfCarVehicle) -> HalfCar:
-    data = vehicle.model_dump()
-    return HalfCar(
-        **{k: v for k, v in data.items() if k not in ("front", "rear")},
-        front=Axle(**data["front"]),
-        rear=Axle(**data["rear"]),
-    )
-
-
 @pytest.mark.parametrize("item", PRESETS, ids=lambda item: item.key)
 def test_presets_do_not_depend_on_points(item: Preset) -> None:
     # The r.m.s. values are integrals: they must not change with the curve grid's resolution.
     # 1 % is the reviewer's bound; the refined quadrature in fact agrees to ~0.1 %.
-    quarter = QuarterCar(**item.quarter_car.model_dump())
+    quarter = item.quarter_car
     np.testing.assert_allclose(
         _quarter_figures(quarter, 200), _quarter_figures(quarter, 5000), rtol=1e-2
     )
-    half = _core_half_car(item.half_car)
+    half = item.half_car
     np.testing.assert_allclose(_half_figures(half, 200), _half_figures(half, 5000), rtol=1e-2)
 
 

@@ -52,7 +52,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 import httpx
 from olley_shared.schemas.half_car import HalfCarEquivalentsResponse
 from olley_shared.schemas.quarter_car import QuarterCarModesResponse
-from olley_ui import state as st
+from olley_ui import setup as su
 from olley_ui.readouts import fmt_hz
 
 from tests.e2e import harness as h
@@ -226,7 +226,7 @@ def _p(values: list[float], q: float) -> float:
 
 def _expected(api_url: str, k_kn: float) -> str:
     """The front body frequency the page must show for k_s = ``k_kn``, asked of the API."""
-    setup = st.set_value(st.Setup(), "vehicle.front.spring_rate_n_per_m", k_kn * 1000.0)
+    setup = su.set_value(su.Setup(), "vehicle.front.spring_rate_n_per_m", k_kn * 1000.0)
     body = setup.vehicle.model_dump(mode="json")
     r = httpx.post(f"{api_url}/api/v1/half-car/equivalents", json=body)
     quarter_car = HalfCarEquivalentsResponse.model_validate_json(r.content).front_quarter_car

@@ -20,7 +20,7 @@ from olley_shared.schemas.half_car import HalfCarSimulationResponse
 from pydantic import BaseModel
 
 from olley_ui import geometry as geo
-from olley_ui import state as st
+from olley_ui import setup as su
 from olley_ui.geometry import FloatArray
 from olley_ui.scene import CarScene, RenderMode
 
@@ -76,7 +76,7 @@ def _signal(sim: BaseModel, name: str) -> FloatArray:
 
 
 def full_car_tracks(
-    sim: BaseModel, setup: st.Setup
+    sim: BaseModel, setup: su.Setup
 ) -> tuple[geo.SimulationTrack, geo.FullCarTrack]:
     """The arrays of the API's full-car simulation (a ``FullCarSimulationResponse``) that the
     animation plays: its right (near) wheels as the half car's track, the rest beside."""
@@ -152,7 +152,7 @@ class Animation:
         """The change's answers are out: frames again shortly."""
         self._hold_until = min(self._hold_until, time.perf_counter() + SCENE_HOLD_AFTER_S)
 
-    def play(self, setup: st.Setup, sim: HalfCarSimulationResponse) -> None:
+    def play(self, setup: su.Setup, sim: HalfCarSimulationResponse) -> None:
         """Play ``sim`` of ``setup`` from now on. Call under the tab's lock, in the batch of the
         change's answers: the new pose goes out with them, so the browser draws one round of
         3D frames per change (viser keeps drawing for 250 ms after each scene change)."""
@@ -177,7 +177,7 @@ class Animation:
             self._scene.rebuild_car(drawing)
         self._start(Track(track=track, drawing=drawing))
 
-    def play_full(self, setup: st.Setup, sim: BaseModel) -> None:
+    def play_full(self, setup: su.Setup, sim: BaseModel) -> None:
         """Play the full car's simulation (a ``FullCarSimulationResponse``) of ``setup``, its
         four wheels drawn and its body rolling (call as :meth:`play`)."""
         track, full = full_car_tracks(sim, setup)

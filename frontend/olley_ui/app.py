@@ -5,7 +5,10 @@
 setup, request worker and animation thread, so students in one class never move each other's
 sliders. The modules, by responsibility:
 
-- :mod:`olley_ui.state`: the setup, held in the shared request models, and its share link;
+- :mod:`olley_ui.setup`: the setup, held in the shared request models, its fields by path;
+- :mod:`olley_ui.sliders`: the sliders, each a field of the setup with its unit and range;
+- :mod:`olley_ui.share_link`: the setup as a URL query string and back;
+- :mod:`olley_ui.report_request`: the setup's report request (the one request of a change);
 - :mod:`olley_ui.layout`: the widgets (``make_gui`` returns their handles);
 - :mod:`olley_ui.pipeline`: setup in, the API's typed report out (one request per change);
 - :mod:`olley_ui.views`: one drawing function per panel;

@@ -36,7 +36,8 @@ from pydantic import ValidationError
 
 from olley_ui import plots
 from olley_ui import readouts as ro
-from olley_ui import state as st
+from olley_ui import setup as su
+from olley_ui import sliders as sl
 
 SWEEP_PATH = "/half-car/sweep"
 COMFORT: Final = "weighted_seat_acceleration_rms_m_s2"
@@ -63,7 +64,7 @@ DEFAULT_PARAMETERS: Final = ("vehicle.rear.spring_rate_n_per_m", "vehicle.rear.d
 road holding (the y figure is the worse axle's: a sweep of the better axle alone moves it only
 where that axle becomes the worse one)."""
 PARAMETER_PATHS: Final[tuple[str, ...]] = tuple(
-    s.path for s in st.SLIDERS if s.path.startswith("vehicle.")
+    s.path for s in sl.SLIDERS if s.path.startswith("vehicle.")
 )
 """The sweepable parameters: every slider of the half car."""
 DEFAULT_SPAN: Final[dict[str, tuple[float, float]]] = {
@@ -108,14 +109,14 @@ def setup_path(name: str) -> str:
 
 def parameter_label(path: str) -> str:
     """The parameter in words with its axle, without the unit: ``"Front spring k_s"``."""
-    spec = st.SLIDER_BY_PATH[path]
+    spec = sl.SLIDER_BY_PATH[path]
     parts = path.split(".")
     return f"{parts[1].capitalize()} {spec.label.lower()}" if len(parts) == 3 else spec.label
 
 
 def unit(path: str) -> str:
     """The unit the parameter is shown in (the slider's)."""
-    return st.SLIDER_BY_PATH[path].display_unit
+    return sl.SLIDER_BY_PATH[path].display_unit
 
 
 PARAMETER_LABELS: Final[dict[str, str]] = {parameter_label(p): p for p in PARAMETER_PATHS}
@@ -124,7 +125,7 @@ PARAMETER_LABELS: Final[dict[str, str]] = {parameter_label(p): p for p in PARAME
 
 def fmt_value(path: str, value_si: float) -> str:
     """A parameter's value in its slider's unit, e.g. ``"44 kN/m"``."""
-    spec = st.SLIDER_BY_PATH[path]
+    spec = sl.SLIDER_BY_PATH[path]
     return f"{value_si / spec.display_factor:.4g} {spec.display_unit}"
 
 
@@ -141,16 +142,16 @@ class Axis:
         """The values sent [SI]: ``count`` evenly spaced from ``low`` to ``high``, each on the
         slider's step (so that a design of the grid sets its slider exactly); duplicates that
         the rounding makes are dropped."""
-        spec = st.SLIDER_BY_PATH[self.path]
+        spec = sl.SLIDER_BY_PATH[self.path]
         shown = np.linspace(self.low, self.high, self.count)
         stepped = sorted({float(f"{round(v / spec.step) * spec.step:.10g}") for v in shown})
         return [float(f"{spec.to_si(v):.10g}") for v in stepped]
 
 
-def default_axis(setup: st.Setup, path: str, count: int = DEFAULT_VALUES) -> Axis:
+def default_axis(setup: su.Setup, path: str, count: int = DEFAULT_VALUES) -> Axis:
     """A parameter's default range around its current value (within its slider's range)."""
-    spec = st.SLIDER_BY_PATH[path]
-    shown = st.get_value(setup, path) / spec.display_factor
+    spec = sl.SLIDER_BY_PATH[path]
+    shown = su.get_value(setup, path) / spec.display_factor
     lo_f, hi_f = DEFAULT_SPAN.get(path, AXLE_SPAN)
     low, high = shown * lo_f, shown * hi_f
     if shown <= 0.0:  # (no damper): a quarter of the slider's range
@@ -174,7 +175,7 @@ class SweepInputs:
         return self.first, self.second
 
 
-def default_inputs(setup: st.Setup) -> SweepInputs:
+def default_inputs(setup: su.Setup) -> SweepInputs:
     """The tab's first inputs: :data:`DEFAULT_PARAMETERS` on the setup's road and speed."""
     road_class: RoadClass = setup.iso8608.road_class
     return SweepInputs(
@@ -219,7 +220,7 @@ def _constraints(inputs: SweepInputs) -> dict[str, FigureBounds]:
 
 
 def _request(
-    setup: st.Setup, inputs: SweepInputs, parameters: dict[str, list[float]], *, grid: bool
+    setup: su.Setup, inputs: SweepInputs, parameters: dict[str, list[float]], *, grid: bool
 ) -> HalfCarSweepRequest:
     count = math.prod(len(v) for v in parameters.values())
     try:
@@ -242,7 +243,7 @@ def _request(
         raise _rejected(error) from None
 
 
-def sweep_request(setup: st.Setup, inputs: SweepInputs) -> HalfCarSweepRequest:
+def sweep_request(setup: su.Setup, inputs: SweepInputs) -> HalfCarSweepRequest:
     """The sweep of the grid: the setup's half car with the two parameters swept, on the chosen
     ISO 8608 road at the chosen speed (seat over the CG, 0.01-10 cycle/m, as the dashboard's
     report), the travel limit as a constraint, the optimum of a_w asked for; in the background
@@ -257,10 +258,10 @@ def sweep_request(setup: st.Setup, inputs: SweepInputs) -> HalfCarSweepRequest:
     return _request(setup, inputs, {sweep_name(a.path): a.values() for a in inputs.axes}, grid=True)
 
 
-def current_request(setup: st.Setup, inputs: SweepInputs) -> HalfCarSweepRequest:
+def current_request(setup: su.Setup, inputs: SweepInputs) -> HalfCarSweepRequest:
     """The sweep of the setup's own design alone (its two parameters at their current values)
     on the same road, speed and limit: the current design's point, computed as the grid's."""
-    parameters = {sweep_name(a.path): [float(st.get_value(setup, a.path))] for a in inputs.axes}
+    parameters = {sweep_name(a.path): [float(su.get_value(setup, a.path))] for a in inputs.axes}
     return _request(setup, inputs, parameters, grid=False)
 
 
@@ -399,18 +400,18 @@ def make_carpet(
     )
 
 
-def changed_parameters(carpet: Carpet, setup: st.Setup) -> list[str]:
+def changed_parameters(carpet: Carpet, setup: su.Setup) -> list[str]:
     """The parameters, other than the two swept ones, in which ``setup``'s car differs from the
     carpet's, in words (the carpet no longer holds the current design when there are any)."""
-    base = st.Setup(vehicle=carpet.request.vehicle)
+    base = su.Setup(vehicle=carpet.request.vehicle)
     changed = [
         parameter_label(p).lower()
         for p in PARAMETER_PATHS
-        if p not in carpet.paths and st.get_value(setup, p) != st.get_value(base, p)
+        if p not in carpet.paths and su.get_value(setup, p) != su.get_value(base, p)
     ]
     for axle in ("front", "rear"):
         path = f"vehicle.{axle}.tire_damping_n_s_per_m"  # (no slider: a preset's)
-        if st.get_value(setup, path) != st.get_value(base, path):
+        if su.get_value(setup, path) != su.get_value(base, path):
             changed.append(f"{axle} tire damping")
     return changed
 
@@ -755,7 +756,7 @@ def _range_label(i: int, path: str) -> str:
 
 
 def make_explore_gui(
-    gui: Any, tab: Any, setup: st.Setup, class_labels: Mapping[str, str]
+    gui: Any, tab: Any, setup: su.Setup, class_labels: Mapping[str, str]
 ) -> ExploreGui:
     """Build the Explore tab's widgets in ``tab`` (the caller has entered it)."""
     inputs = default_inputs(setup)
@@ -763,7 +764,7 @@ def make_explore_gui(
     parameters, ranges, counts = [], [], []
     with gui.add_folder("Sweep", expand_by_default=True):
         for i, axis in enumerate(inputs.axes, start=1):
-            spec = st.SLIDER_BY_PATH[axis.path]
+            spec = sl.SLIDER_BY_PATH[axis.path]
             parameters.append(
                 gui.add_dropdown(
                     f"Parameter {i}",
@@ -797,7 +798,7 @@ def make_explore_gui(
             initial_value=class_labels[inputs.road_class],
             hint="The ISO 8608 class of the random road (from the setup's, editable).",
         )
-        speed_spec = st.SLIDER_BY_PATH["speed_m_s"]
+        speed_spec = sl.SLIDER_BY_PATH["speed_m_s"]
         speed = gui.add_number(
             "Sweep speed [km/h]",
             speed_spec.to_display(inputs.speed_m_s),
@@ -873,14 +874,14 @@ def read_inputs(w: ExploreGui) -> SweepInputs:
         axes[0],
         axes[1],
         road_class,  # type: ignore[arg-type]
-        st.SLIDER_BY_PATH["speed_m_s"].to_si(float(w.speed.value)),
+        sl.SLIDER_BY_PATH["speed_m_s"].to_si(float(w.speed.value)),
         limit_mm / 1000.0 if limit_mm > 0 else None,
     )
 
 
 def show_axis(w: ExploreGui, i: int, axis: Axis) -> None:
     """Show a parameter's range (after a new pick) on its widgets."""
-    spec = st.SLIDER_BY_PATH[axis.path]
+    spec = sl.SLIDER_BY_PATH[axis.path]
     handle = w.ranges[i]
     handle.label = _range_label(i + 1, axis.path)
     handle.step = spec.step

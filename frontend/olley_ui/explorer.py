@@ -21,7 +21,8 @@ from typing import Any
 
 from olley_shared.schemas.sweep import HalfCarSweepRequest, HalfCarSweepResponse
 
-from olley_ui import state as st
+from olley_ui import setup as su
+from olley_ui import sliders as sl
 from olley_ui.client import ApiError, OlleyApi
 from olley_ui.explore import (
     CHART_HEIGHT_PX,
@@ -131,7 +132,7 @@ class Explorer:
         *,
         api: OlleyApi,
         client: Any,
-        get_setup: Callable[[], st.Setup],
+        get_setup: Callable[[], su.Setup],
         apply: Callable[[Mapping[str, float]], None],
         name: str = "olley-explore",
     ) -> None:
@@ -150,7 +151,7 @@ class Explorer:
         setup = get_setup()
         self._mirrored = (setup.speed_m_s, setup.iso8608.road_class)
         self.worker: LatestWinsWorker[SweepJob] = LatestWinsWorker(self._sweep, name=name)
-        self.marker_worker: LatestWinsWorker[st.Setup] = LatestWinsWorker(
+        self.marker_worker: LatestWinsWorker[su.Setup] = LatestWinsWorker(
             self._follow, name=f"{name}-current"
         )
         w = widgets
@@ -178,13 +179,13 @@ class Explorer:
 
         return on_update
 
-    def setup_changed(self, setup: st.Setup) -> None:
+    def setup_changed(self, setup: su.Setup) -> None:
         """The tab's setup changed: follow its road and speed, and move the current design's
         point once the sliders rest."""
         speed, road_class = setup.speed_m_s, setup.iso8608.road_class
         with self._lock:
             if speed != self._mirrored[0]:
-                self.w.speed.value = st.SLIDER_BY_PATH["speed_m_s"].to_display(speed)
+                self.w.speed.value = sl.SLIDER_BY_PATH["speed_m_s"].to_display(speed)
             if road_class != self._mirrored[1] and setup.psd_kind == "iso8608":
                 self.w.road.value = self.w.class_labels[road_class]
             self._mirrored = (speed, road_class)
@@ -323,7 +324,7 @@ class Explorer:
 
     # --- the current design's point (the marker worker's thread) ---
 
-    def _follow(self, setup: st.Setup, is_stale: Callable[[], bool]) -> None:
+    def _follow(self, setup: su.Setup, is_stale: Callable[[], bool]) -> None:
         carpet = self.carpet
         if carpet is None:
             return
@@ -344,7 +345,7 @@ class Explorer:
             return
         request = current_request(setup, carpet.inputs)
         if carpet.current is not None and all(
-            carpet.current.values[p] == st.get_value(setup, p) for p in carpet.paths
+            carpet.current.values[p] == su.get_value(setup, p) for p in carpet.paths
         ):
             return
         deadline = time.perf_counter() + REST_S

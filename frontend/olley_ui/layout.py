@@ -13,9 +13,11 @@ from typing import Any, Final
 import viser
 from olley_shared.schemas.report import STUDY_FACTORS
 
-from olley_ui import explore, lecture_tab
+from olley_ui import explore, lecture_tab, share_link
 from olley_ui import readouts as ro
-from olley_ui import state as st
+from olley_ui import report_request as rq
+from olley_ui import setup as su
+from olley_ui import sliders as sl
 from olley_ui.plots import (
     BOUNCE_ONLY_COLOR,
     EXCITATION_COLOR,
@@ -63,13 +65,13 @@ TIRE_SOURCE_LABELS: Final[dict[str, str]] = {
     "force": "Force given directly",
 }
 CHOICE_LABELS: Final[dict[str, dict[str, str]]] = {
-    "model": {str(k): v for k, v in st.MODEL_LABELS.items()},
-    "full.tracks": {str(k): v for k, v in st.TRACK_LABELS.items()},
-    "full.coherence": {str(k): v for k, v in st.COHERENCE_LABELS.items()},
-    "road_kind": {str(k): v for k, v in st.ROAD_LABELS.items()},
+    "model": {str(k): v for k, v in su.MODEL_LABELS.items()},
+    "full.tracks": {str(k): v for k, v in su.TRACK_LABELS.items()},
+    "full.coherence": {str(k): v for k, v in su.COHERENCE_LABELS.items()},
+    "road_kind": {str(k): v for k, v in su.ROAD_LABELS.items()},
     "psd_kind": PSD_LABELS,
     "iso8608.road_class": CLASS_LABELS,
-    "study_parameter": {str(k): v for k, v in st.STUDY_LABELS.items()},
+    "study_parameter": {str(k): v for k, v in su.STUDY_LABELS.items()},
     "tire_force_source": TIRE_SOURCE_LABELS,
 }
 """The label of each value of each choice (dropdown), by the choice's path in the setup."""
@@ -226,11 +228,11 @@ def _chart_specs() -> dict[str, tuple[str, PlotSpec, int]]:
                     Curve("seat, r.m.s. in the band", FRONT_COLOR, width=2.5),
                     Curve("Janeway (SAE J6a) amplitude/√2", JANEWAY_COLOR, dash=(6, 3)),
                     Curve(
-                        f"ISO 2631 reduced comfort, {st.ISO2631_EXPOSURE_H:g} h",
+                        f"ISO 2631 reduced comfort, {rq.ISO2631_EXPOSURE_H:g} h",
                         ISO_COMFORT_COLOR,
                     ),
                     Curve(
-                        f"ISO 2631 fatigue-decreased proficiency, {st.ISO2631_EXPOSURE_H:g} h",
+                        f"ISO 2631 fatigue-decreased proficiency, {rq.ISO2631_EXPOSURE_H:g} h",
                         ISO_FDP_COLOR,
                         width=1.5,
                         dash=(3, 3),
@@ -302,7 +304,7 @@ def _chart_specs() -> dict[str, tuple[str, PlotSpec, int]]:
 
 
 def make_gui(
-    client: viser.ClientHandle, setup: st.Setup, render_mode: RenderMode, motion_scale: float
+    client: viser.ClientHandle, setup: su.Setup, render_mode: RenderMode, motion_scale: float
 ) -> Gui:
     """Build one tab's GUI for ``setup`` and return its handles."""
     gui = client.gui
@@ -321,19 +323,19 @@ def make_gui(
     choices: dict[str, Any] = {}
 
     def slider(path: str) -> None:
-        spec = st.SLIDER_BY_PATH[path]
-        value = spec.to_display(st.get_value(setup, path))
+        spec = sl.SLIDER_BY_PATH[path]
+        value = spec.to_display(su.get_value(setup, path))
         sliders[path] = gui.add_slider(
             spec.gui_label, spec.minimum, spec.maximum, spec.step, value, hint=spec.hint
         )
 
     def choice(path: str, label: str, hint: str | None = None) -> None:
         labels = CHOICE_LABELS[path]
-        allowed = st.CHOICES[path]
+        allowed = su.CHOICES[path]
         choices[path] = gui.add_dropdown(
             label,
             [labels[k] for k in allowed],
-            initial_value=labels[st.get_value(setup, path)],
+            initial_value=labels[su.get_value(setup, path)],
             hint=hint,
         )
 
@@ -370,7 +372,7 @@ def make_gui(
             )
         full_folder = gui.add_folder("Full car (roll)")
         with full_folder:
-            for path in st.FULL_CAR_SLIDERS:
+            for path in sl.FULL_CAR_SLIDERS:
                 slider(path)
         for axle in ("front", "rear"):
             with gui.add_folder(f"{axle.capitalize()} axle (both wheels)"):
@@ -391,13 +393,13 @@ def make_gui(
         )
         slider("speed_m_s")
         speed_html = gui.add_html("")
-        for paths in st.ROAD_SLIDERS.values():
+        for paths in sl.ROAD_SLIDERS.values():
             for path in paths:
                 slider(path)
         gui.add_html(
             _note(
                 "The car drives over the road again and again. Bumps, potholes and steps "
-                f"start {st.BUMP_START_M:g} m ahead of the front wheel."
+                f"start {su.BUMP_START_M:g} m ahead of the front wheel."
             )
         )
         with gui.add_folder("Road roughness (PSD)"):
@@ -447,8 +449,8 @@ def make_gui(
         pause_checkbox = gui.add_checkbox("Pause", False)
         motion_slider = gui.add_slider(
             "Motion scale (drawing only) [×]",
-            st.MOTION_SCALE_RANGE[0],
-            st.MOTION_SCALE_RANGE[1],
+            share_link.MOTION_SCALE_RANGE[0],
+            share_link.MOTION_SCALE_RANGE[1],
             0.5,
             motion_scale,
             hint="Magnifies every vertical motion in the 3D view only; every number and "
@@ -555,9 +557,9 @@ def make_gui(
     return handles
 
 
-def show_road_widgets(gui: Gui, setup: st.Setup) -> None:
+def show_road_widgets(gui: Gui, setup: su.Setup) -> None:
     """Show the sliders and pickers that the chosen road, road PSD and tire source use."""
-    for kind, paths in st.ROAD_SLIDERS.items():
+    for kind, paths in sl.ROAD_SLIDERS.items():
         for path in paths:
             gui.sliders[path].visible = kind == setup.road_kind
     power_law = setup.psd_kind == "power_law"
@@ -579,16 +581,16 @@ def show_road_widgets(gui: Gui, setup: st.Setup) -> None:
         gui.full_note_html.visible = full
 
 
-def show_setup(gui: Gui, setup: st.Setup) -> None:
+def show_setup(gui: Gui, setup: su.Setup) -> None:
     """Show ``setup`` on every slider and picker (widening a range when a value lies outside)."""
     for path, handle in gui.sliders.items():
-        spec = st.SLIDER_BY_PATH[path]
-        shown = st.get_value(setup, path) / spec.display_factor
+        spec = sl.SLIDER_BY_PATH[path]
+        shown = su.get_value(setup, path) / spec.display_factor
         if shown > handle.max:
             handle.max = float(f"{shown * 1.2:.3g}")
         if shown < handle.min:
             handle.min = float(f"{shown / 1.2:.3g}")
         handle.value = float(f"{round(shown / spec.step) * spec.step:.10g}")
     for path, dropdown in gui.choices.items():
-        dropdown.value = CHOICE_LABELS[path][st.get_value(setup, path)]
+        dropdown.value = CHOICE_LABELS[path][su.get_value(setup, path)]
     show_road_widgets(gui, setup)

@@ -31,7 +31,8 @@ from olley_shared.schemas.report import (
 )
 from pydantic import ValidationError
 
-from olley_ui import state as st
+from olley_ui import report_request as rq
+from olley_ui import setup as su
 from olley_ui.client import ApiRejected, OlleyApi
 
 REPORT_PATH = "/half-car/report"
@@ -41,7 +42,7 @@ REPORT_PATH = "/half-car/report"
 class Answer:
     """What the API says about one setup."""
 
-    setup: st.Setup
+    setup: su.Setup
     report: HalfCarReport
     """Every section asked for so far, each of this setup (null where not asked or refused)."""
     changed: frozenset[ReportSection]
@@ -82,7 +83,7 @@ class Pipeline:
         self._valid: frozenset[ReportSection] = frozenset()
         """The sections of the last answer."""
 
-    def report(self, setup: st.Setup) -> Answer:
+    def report(self, setup: su.Setup) -> Answer:
         """The slider path's sections of ``setup`` (every one but the later ones).
 
         Raises
@@ -91,24 +92,24 @@ class Pipeline:
             ``ApiRejected`` with the API's message when it refuses the request (or the shared
             schema does, before it is sent), ``ApiUnavailable`` when it cannot be reached.
         """
-        return self._ask(setup, st.SLIDER_SECTIONS)
+        return self._ask(setup, rq.SLIDER_SECTIONS)
 
-    def later(self, setup: st.Setup) -> Answer:
+    def later(self, setup: su.Setup) -> Answer:
         """The later sections of ``setup`` (the ride-limiting speed, the parameter study): the
         second request of a change, once the sliders rest."""
-        return self._ask(setup, st.LATER_SECTIONS)
+        return self._ask(setup, rq.LATER_SECTIONS)
 
-    def needs(self, setup: st.Setup, sections: Iterable[ReportSection]) -> list[ReportSection]:
+    def needs(self, setup: su.Setup, sections: Iterable[ReportSection]) -> list[ReportSection]:
         """The sections of ``sections`` whose answer for ``setup`` is not in hand."""
         return self._plan(setup, sections)[1]
 
     def _plan(
-        self, setup: st.Setup, sections: Iterable[ReportSection]
+        self, setup: su.Setup, sections: Iterable[ReportSection]
     ) -> tuple[HalfCarReportRequest, list[ReportSection], dict[ReportSection, str]]:
         """The setup's whole request, the sections of ``sections`` to ask for, and every
         section's key for this setup."""
         try:
-            request = st.report_request(setup, REPORT_SECTIONS)
+            request = rq.report_request(setup, REPORT_SECTIONS)
         except ValidationError as error:
             raise _rejected(error) from None
         keys = {s: section_key(request, s) for s in request.sections}
@@ -116,7 +117,7 @@ class Pipeline:
         stale = [s for s in request.sections if s in wanted and self._keys.get(s) != keys[s]]
         return request, stale, keys
 
-    def _ask(self, setup: st.Setup, sections: Iterable[ReportSection]) -> Answer:
+    def _ask(self, setup: su.Setup, sections: Iterable[ReportSection]) -> Answer:
         request, stale, keys = self._plan(setup, sections)
         if stale:
             got = self._api.report(request.model_copy(update={"sections": stale}))

@@ -1,6 +1,6 @@
 """One browser tab: the thin layer that wires its widgets, data path, views and animation.
 
-A slider change sets one field of the tab's :class:`~olley_ui.state.Setup` (by the path the
+A slider change sets one field of the tab's :class:`~olley_ui.setup.Setup` (by the path the
 slider names) and submits the setup to the tab's latest-wins worker. The worker asks the
 :class:`~olley_ui.pipeline.Pipeline` for the report (one request), draws the panels it changed
 and the new animation in one batch of messages, and, once the setup has rested, asks for the
@@ -25,9 +25,11 @@ from olley_shared.schemas.report import REPORT_SECTIONS, ReportSection
 from olley_shared.schemas.road import Iso8608ClassOut
 
 from olley_ui import geometry as geo
-from olley_ui import layout, views
+from olley_ui import layout, share_link, views
 from olley_ui import readouts as ro
-from olley_ui import state as st
+from olley_ui import report_request as rq
+from olley_ui import setup as su
+from olley_ui import sliders as sl
 from olley_ui.animation import Animation
 from olley_ui.client import ApiError, ApiRejected, OlleyApi
 from olley_ui.explorer import Explorer
@@ -69,7 +71,7 @@ class Session:
         self.public_url = public_url
         self.alive = True
         self._lock = threading.RLock()
-        self.setup = st.Setup()
+        self.setup = su.Setup()
         self.presets: list[Preset] = []
         self.iso_classes: list[Iso8608ClassOut] = []
         self.page_url: str | None = None
@@ -98,7 +100,7 @@ class Session:
 
         self.pipeline = Pipeline(api)
         self.animation = Animation(client, self.scene, self._lock, render_mode, self.motion_scale)
-        self.worker: LatestWinsWorker[st.Setup] = LatestWinsWorker(
+        self.worker: LatestWinsWorker[su.Setup] = LatestWinsWorker(
             self._compute, name=f"olley-worker-{client.client_id}"
         )
         self.explorer = Explorer(
@@ -132,7 +134,7 @@ class Session:
 
     # --- the page's URL (share links) --------------------------------------------------------
 
-    def _read_page_setup(self) -> tuple[st.Setup | None, list[str]]:
+    def _read_page_setup(self) -> tuple[su.Setup | None, list[str]]:
         """Read the page's URL in the browser (the websocket request does not carry it).
 
         viser strips the query from the websocket URL, so the dashboard asks the page: a small
@@ -161,14 +163,14 @@ class Session:
         query = href.split("?", 1)[1].split("#")[0] if "?" in href else ""
         if not query:
             return None, []
-        setup, problems = st.setup_from_query(query)
-        self.motion_scale = st.motion_scale_from_query(query)
+        setup, problems = share_link.setup_from_query(query)
+        self.motion_scale = share_link.motion_scale_from_query(query)
         return setup, problems
 
     def share_url(self) -> str:
         """The URL that reopens this tab's setup."""
         base = self.page_url or self.public_url
-        query = st.setup_to_query(self.setup, motion_scale=self.motion_scale)
+        query = share_link.setup_to_query(self.setup, motion_scale=self.motion_scale)
         return f"{base}?{query}" if query else base
 
     # --- widgets ------------------------------------------------------------------------------
@@ -189,12 +191,12 @@ class Session:
         g.share_button.on_click(self._on_share)
 
     def _slider_callback(self, path: str, handle: Any) -> Callable[[viser.GuiEvent[Any]], None]:
-        spec = st.SLIDER_BY_PATH[path]
+        spec = sl.SLIDER_BY_PATH[path]
 
         def on_update(event: viser.GuiEvent[Any]) -> None:
             if event.client is None:  # set by the server (preset, share link): not a user move
                 return
-            self._change(lambda s: st.set_value(s, path, spec.to_si(handle.value)))
+            self._change(lambda s: su.set_value(s, path, spec.to_si(handle.value)))
 
         return on_update
 
@@ -204,13 +206,13 @@ class Session:
                 return
             value = layout.choice_value(path, dropdown.value)
             if path == "tire_force_source":
-                self._change(lambda s: st.with_tire_source(s, value))  # type: ignore[arg-type]
+                self._change(lambda s: su.with_tire_source(s, value))  # type: ignore[arg-type]
             else:
-                self._change(lambda s: st.set_value(s, path, value))
+                self._change(lambda s: su.set_value(s, path, value))
 
         return on_update
 
-    def _change(self, edit: Callable[[st.Setup], st.Setup]) -> None:
+    def _change(self, edit: Callable[[su.Setup], su.Setup]) -> None:
         """Apply a user's change to the setup and compute it (the newest change wins)."""
         self._changed_at = time.perf_counter()
         self.animation.hold()
@@ -227,8 +229,8 @@ class Session:
         self.explorer.setup_changed(setup)
 
     def _on_drive_random(self, _event: viser.GuiEvent[Any]) -> None:
-        self.gui.choices["road_kind"].value = st.ROAD_LABELS["random"]
-        self._change(lambda s: st.set_value(s, "road_kind", "random"))
+        self.gui.choices["road_kind"].value = su.ROAD_LABELS["random"]
+        self._change(lambda s: su.set_value(s, "road_kind", "random"))
 
     def _on_playback(self, _event: viser.GuiEvent[Any]) -> None:
         self.animation.playback_speed = layout.PLAYBACK_SPEEDS.get(
@@ -270,7 +272,7 @@ class Session:
         """Fill every slider with the preset's half car (the road and speed stay)."""
         self._changed_at = time.perf_counter()
         with self._lock:
-            self.setup = st.setup_from_half_car(
+            self.setup = su.setup_from_half_car(
                 preset.half_car, preset.roll_frequency_hz, self.setup
             )
             setup = self.setup
@@ -284,7 +286,7 @@ class Session:
         keeps them exact, the sliders show them on their steps)."""
         self._changed_at = time.perf_counter()
         with self._lock:
-            self.setup = st.set_values(self.setup, values)
+            self.setup = su.set_values(self.setup, values)
             setup = self.setup
         layout.show_setup(self.gui, setup)
         self.worker.submit(setup)
@@ -296,10 +298,10 @@ class Session:
         sliders, the pickers and the preset picker show it."""
         preset = next((p for p in self.presets if p.key == preset_key), None)
 
-        def edit(setup: st.Setup) -> st.Setup:
+        def edit(setup: su.Setup) -> su.Setup:
             if preset is not None:
-                setup = st.setup_from_half_car(preset.half_car, preset.roll_frequency_hz, setup)
-            return st.set_values(setup, values)
+                setup = su.setup_from_half_car(preset.half_car, preset.roll_frequency_hz, setup)
+            return su.set_values(setup, values)
 
         self._change(edit)
         layout.show_setup(self.gui, self.setup)
@@ -334,7 +336,7 @@ class Session:
         self.gui.preset_dropdown.options = options
         self.gui.preset_dropdown.value = options[0]
 
-    def _set_camera(self, model: st.ModelKind = "half") -> None:
+    def _set_camera(self, model: su.ModelKind = "half") -> None:
         """The side view of the half car; a three-quarter front view of the full car (its roll
         and its far wheels show)."""
         cam = self.client.camera
@@ -396,7 +398,7 @@ class Session:
 
     # --- computing (the worker thread) ---------------------------------------------------------
 
-    def _compute(self, setup: st.Setup, is_stale: Callable[[], bool]) -> None:
+    def _compute(self, setup: su.Setup, is_stale: Callable[[], bool]) -> None:
         if not self.alive:
             return
         t0 = time.perf_counter()
@@ -433,7 +435,7 @@ class Session:
         self.animation.release()
         self.client.flush()  # the answers and the status go out in one batch
 
-        if self.pipeline.needs(setup, st.LATER_SECTIONS) and self._rest(LATER_IDLE_S, is_stale):
+        if self.pipeline.needs(setup, rq.LATER_SECTIONS) and self._rest(LATER_IDLE_S, is_stale):
             try:
                 later = self.pipeline.later(setup)
             except ApiError as error:

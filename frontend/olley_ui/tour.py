@@ -21,7 +21,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any, Final
 
-from olley_ui import state as st
+from olley_ui import setup as su
 
 TOLERANCE: Final = 0.02
 """Default relative tolerance of an exercise's answer (±2 %)."""
@@ -455,14 +455,14 @@ def step_setup(
     step: Step,
     vehicle: Any = None,
     roll_frequency_hz: float | None = None,
-    base: st.Setup | None = None,
-) -> st.Setup:
+    base: su.Setup | None = None,
+) -> su.Setup:
     """The setup a step makes from ``base`` (default: the default setup): the preset's half car
     ``vehicle`` with its roll frequency (when given), then the step's values."""
-    setup = base if base is not None else st.Setup()
+    setup = base if base is not None else su.Setup()
     if vehicle is not None:
-        setup = st.setup_from_half_car(vehicle, roll_frequency_hz, setup)
-    return st.set_values(setup, step.setup_values)
+        setup = su.setup_from_half_car(vehicle, roll_frequency_hz, setup)
+    return su.set_values(setup, step.setup_values)
 
 
 # --- Your turn --------------------------------------------------------------------------------

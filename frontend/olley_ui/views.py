@@ -17,7 +17,8 @@ from olley_shared.schemas.report import ReportSection
 from olley_shared.schemas.road import Iso8608ClassOut
 
 from olley_ui import readouts as ro
-from olley_ui import state as st
+from olley_ui import report_request as rq
+from olley_ui import setup as su
 from olley_ui.layout import CURVE_KINDS, FULL_CAR_HINT_HTML, STUDY_HINT_HTML, TIME_LABELS, Gui
 from olley_ui.pipeline import Answer
 
@@ -152,7 +153,7 @@ def draw_study(gui: Gui, answer: Answer) -> None:
         curve_labels=[f"{r.value / factor:.4g} {unit}" for r in study.responses],
         marker_labels=[label],
     )
-    name = st.STUDY_LABELS[study.parameter].lower()
+    name = su.STUDY_LABELS[study.parameter].lower()
     values = ", ".join(f"{r.value / factor:.4g}" for r in study.responses)
     gui.study_html.content = (
         f'<div style="{ro.FONT}font-size:12px;color:#374151">Front axle, {name} = {values} '
@@ -200,7 +201,7 @@ def draw_comfort(gui: Gui, answer: Answer) -> None:
         return
     s = answer.setup
     gui.comfort_html.content = ro.comfort_html(
-        rr, st.psd_label(s), s.speed_m_s, answer.report.ride_limiting_speed
+        rr, rq.psd_label(s), s.speed_m_s, answer.report.ride_limiting_speed
     )
 
 
@@ -254,7 +255,7 @@ def draw_full_car(gui: Gui, answer: Answer) -> None:
     else:
         s = answer.setup
         gui.full_random_html.content = ro.full_car_random_html(
-            rr, st.psd_label(s), st.COHERENCE_LABELS[s.full.coherence], s.speed_m_s
+            rr, rq.psd_label(s), su.COHERENCE_LABELS[s.full.coherence], s.speed_m_s
         )
 
 
@@ -330,10 +331,10 @@ def _draw_full_time(gui: Gui, answer: Answer, sim: Any) -> None:
     gui.time_html.content = ro.full_extremes_html(sim)
 
 
-def draw_speed_line(gui: Gui, setup: st.Setup, answer: Answer | None) -> None:
+def draw_speed_line(gui: Gui, setup: su.Setup, answer: Answer | None) -> None:
     """The line under the speed slider; the excited frequency once the API has said it for
     this road and speed (``answer``: the last one drawn)."""
-    known = answer is not None and st.same_excitation(answer.setup, setup)
+    known = answer is not None and rq.same_excitation(answer.setup, setup)
     gui.speed_html.content = ro.speed_html(
         setup.speed_m_s,
         setup.wheelbase_m,
@@ -343,7 +344,7 @@ def draw_speed_line(gui: Gui, setup: st.Setup, answer: Answer | None) -> None:
     )
 
 
-def draw_class_line(gui: Gui, classes: list[Iso8608ClassOut], setup: st.Setup) -> None:
+def draw_class_line(gui: Gui, classes: list[Iso8608ClassOut], setup: su.Setup) -> None:
     """The chosen ISO 8608 class's Gd(n0) and bounds, from the API."""
     gui.class_html.content = ro.road_class_html(classes, setup.iso8608.road_class)
 

@@ -28,7 +28,9 @@ from olley_shared.schemas.quarter_car import (
 )
 from olley_shared.schemas.random_response import HalfCarRandomResponse
 from olley_shared.schemas.report import STUDY_FACTORS
-from olley_ui import state as st
+from olley_ui import report_request as rq
+from olley_ui import setup as su
+from olley_ui import share_link
 from olley_ui.readouts import fmt_hz
 
 from tests.e2e import harness as h
@@ -53,7 +55,7 @@ def _api(stack: tuple[h.Service, h.Service]) -> str:
     return h.api_url(stack[0])
 
 
-def _front_quarter_car(stack: tuple[h.Service, h.Service], setup: st.Setup) -> dict[str, Any]:
+def _front_quarter_car(stack: tuple[h.Service, h.Service], setup: su.Setup) -> dict[str, Any]:
     """The front quarter car of the setup, from the API's half-car equivalents."""
     body = setup.vehicle.model_dump(mode="json")
     r = httpx.post(f"{_api(stack)}/api/v1/half-car/equivalents", json=body)
@@ -61,7 +63,7 @@ def _front_quarter_car(stack: tuple[h.Service, h.Service], setup: st.Setup) -> d
     return HalfCarEquivalentsResponse.model_validate_json(r.content).front_quarter_car.model_dump()
 
 
-def _front_body_hz(stack: tuple[h.Service, h.Service], setup: st.Setup) -> float:
+def _front_body_hz(stack: tuple[h.Service, h.Service], setup: su.Setup) -> float:
     """The front body frequency as a script gets it: the API's equivalents, then its modes."""
     quarter_car = _front_quarter_car(stack, setup)
     r = httpx.post(f"{_api(stack)}/api/v1/quarter-car/modes", json=quarter_car)
@@ -69,17 +71,17 @@ def _front_body_hz(stack: tuple[h.Service, h.Service], setup: st.Setup) -> float
     return QuarterCarModesResponse.model_validate_json(r.content).modes[0].natural_frequency_hz
 
 
-def _weighted_rms(stack: tuple[h.Service, h.Service], setup: st.Setup) -> float:
+def _weighted_rms(stack: tuple[h.Service, h.Service], setup: su.Setup) -> float:
     """a_w of the half car on the setup's road PSD, from a direct call to the API's
     random-response endpoint (seat over the CG, 0.01-10 cycle/m, as the dashboard says)."""
     body = {
         "vehicle": setup.vehicle.model_dump(mode="json"),
-        "road": st.psd_model(setup).model_dump(mode="json"),
+        "road": rq.psd_model(setup).model_dump(mode="json"),
         "speed_m_s": setup.speed_m_s,
         "seat_position_m": 0.0,
         "n_min_cycles_per_m": 0.01,
         "n_max_cycles_per_m": 10.0,
-        "points": st.RESPONSE_POINTS,
+        "points": rq.RESPONSE_POINTS,
         "include_psd": False,
     }
     r = httpx.post(f"{_api(stack)}/api/v1/half-car/random-response", json=body)
@@ -87,8 +89,8 @@ def _weighted_rms(stack: tuple[h.Service, h.Service], setup: st.Setup) -> float:
     return HalfCarRandomResponse.model_validate_json(r.content).weighted_seat_acceleration_rms_m_s2
 
 
-def _front_spring(k_n_per_m: float) -> st.Setup:
-    return st.set_value(st.Setup(), "vehicle.front.spring_rate_n_per_m", k_n_per_m)
+def _front_spring(k_n_per_m: float) -> su.Setup:
+    return su.set_value(su.Setup(), "vehicle.front.spring_rate_n_per_m", k_n_per_m)
 
 
 def _wait_text(page: Any, selector: str, expected: str, timeout_s: float = 20.0) -> str:
@@ -156,10 +158,10 @@ def test_a_tire_that_leaves_the_ground_turns_red(
 ) -> None:
     # A sharp 10 cm bump at 72 km/h: the API flags lift-off on both axles for a few
     # milliseconds; the dashboard holds the red long enough to be seen.
-    setup = st.set_values(
-        st.Setup(), {"bump.height_m": 0.10, "bump.length_m": 0.4, "speed_m_s": 20.0}
+    setup = su.set_values(
+        su.Setup(), {"bump.height_m": 0.10, "bump.length_m": 0.4, "speed_m_s": 20.0}
     )
-    pg = h.open_dashboard(browser, h.ui_url(stack[1]) + "?" + st.setup_to_query(setup))
+    pg = h.open_dashboard(browser, h.ui_url(stack[1]) + "?" + share_link.setup_to_query(setup))
     try:
         pg.get_by_role("tab", name="Road", exact=True).click()
         assert h.slider_value(pg, "Bump height [cm]") == 10.0  # the link's setup is in use
@@ -213,8 +215,8 @@ def test_moving_a_slider_updates_the_readout_to_the_api_value(
     assert _wait_text(page, "#olley-front-body-hz", expected) == expected
 
 
-def _front_damper(c_n_s_per_m: float) -> st.Setup:
-    return st.set_value(st.Setup(), "vehicle.front.damping_n_s_per_m", c_n_s_per_m)
+def _front_damper(c_n_s_per_m: float) -> su.Setup:
+    return su.set_value(su.Setup(), "vehicle.front.damping_n_s_per_m", c_n_s_per_m)
 
 
 def test_a_change_makes_at_most_two_requests(page: Any, stack: tuple[h.Service, h.Service]) -> None:
@@ -259,7 +261,7 @@ def test_the_study_tab_draws_the_api_family_of_the_new_setup(
         "vehicle": car,
         "parameter": "unsprung_mass_kg",
         "values": [k * car["unsprung_mass_kg"] for k in STUDY_FACTORS],
-        **st.STUDY_GRID,
+        **rq.STUDY_GRID,
     }
     r = httpx.post(f"{_api(stack)}/api/v1/quarter-car/parameter-study", json=body)
     r.raise_for_status()
@@ -292,7 +294,7 @@ def test_a_preset_fills_the_sliders(page: Any, stack: tuple[h.Service, h.Service
         httpx.get(f"{_api(stack)}/api/v1/presets").content
     ).presets
     preset = next(
-        p for p in presets if p.half_car.sprung_mass_kg != st.Setup().vehicle.sprung_mass_kg
+        p for p in presets if p.half_car.sprung_mass_kg != su.Setup().vehicle.sprung_mass_kg
     )
     page.locator("label", has_text="Preset").click()
     page.get_by_role("option", name=preset.name, exact=True).click()
@@ -313,7 +315,7 @@ def test_a_preset_fills_the_sliders(page: Any, stack: tuple[h.Service, h.Service
         hc.rear.tire_rate_n_per_m / 1000.0, abs=2.5
     )
     # And the readout follows the preset's exact values (not the slider's rounding).
-    setup = st.setup_from_half_car(hc, preset.roll_frequency_hz, st.Setup())
+    setup = su.setup_from_half_car(hc, preset.roll_frequency_hz, su.Setup())
     expected = fmt_hz(_front_body_hz(stack, setup))
     assert _wait_text(page, "#olley-front-body-hz", expected) == expected
 
@@ -325,7 +327,7 @@ def test_two_tabs_keep_separate_setups(browser: Any, stack: tuple[h.Service, h.S
         b_before = h.text(b, "#olley-front-body-hz")
         h.press_slider(a, "Sprung mass [kg]", times=10)  # +100 kg in tab A only
         expected = fmt_hz(
-            _front_body_hz(stack, st.set_value(st.Setup(), "vehicle.sprung_mass_kg", 1500.0))
+            _front_body_hz(stack, su.set_value(su.Setup(), "vehicle.sprung_mass_kg", 1500.0))
         )
         assert _wait_text(a, "#olley-front-body-hz", expected) == expected
         time.sleep(1.0)
@@ -340,8 +342,8 @@ def test_two_tabs_keep_separate_setups(browser: Any, stack: tuple[h.Service, h.S
 def test_share_link_reopens_the_setup_and_screenshot(
     browser: Any, stack: tuple[h.Service, h.Service]
 ) -> None:
-    setup = st.set_values(
-        st.Setup(),
+    setup = su.set_values(
+        su.Setup(),
         {
             "road_kind": "sine",
             "sine.amplitude_m": 0.03,
@@ -349,7 +351,7 @@ def test_share_link_reopens_the_setup_and_screenshot(
             "speed_m_s": 50 / 3.6,
         },
     )
-    url = h.ui_url(stack[1]) + "?" + st.setup_to_query(setup, motion_scale=4.0)
+    url = h.ui_url(stack[1]) + "?" + share_link.setup_to_query(setup, motion_scale=4.0)
     pg = h.open_dashboard(browser, url)
     try:
         pg.get_by_role("tab", name="Road", exact=True).click()
@@ -389,8 +391,8 @@ def test_picking_a_road_class_gives_the_api_a_w(
     # The default road PSD is ISO 8608 class C; pick class D and the a_w readout must become
     # the API's a_w for class D (formatted as shown, 3 decimals). Then the screenshot: the car on
     # that random road, the sliders, the readouts and the Road & comfort plot (light mode).
-    setup = st.set_value(st.Setup(), "speed_m_s", 60 / 3.6)
-    pg = h.open_dashboard(browser, h.ui_url(stack[1]) + "?" + st.setup_to_query(setup))
+    setup = su.set_value(su.Setup(), "speed_m_s", 60 / 3.6)
+    pg = h.open_dashboard(browser, h.ui_url(stack[1]) + "?" + share_link.setup_to_query(setup))
     try:
         pg.get_by_role("tab", name="Road & comfort", exact=True).click()
         pg.wait_for_selector("#olley-aw", timeout=20_000)
@@ -400,7 +402,7 @@ def test_picking_a_road_class_gives_the_api_a_w(
         pg.get_by_role("button", name="Drive on this random road").click()
         pg.locator("label", has_text="ISO 8608 class").click()
         pg.get_by_role("option", name="D · poor", exact=True).click()
-        class_d = st.set_value(setup, "iso8608.road_class", "D")
+        class_d = su.set_value(setup, "iso8608.road_class", "D")
         expected = f"{_weighted_rms(stack, class_d):.3f}"
         assert expected != class_c
         assert _wait_text(pg, "#olley-aw", expected) == expected
@@ -429,6 +431,6 @@ def test_api_down_is_said_and_recovers(page: Any, stack: tuple[h.Service, h.Serv
     # Back to work: a slider move is computed again.
     h.press_slider(page, "Sprung mass [kg]", times=5)
     expected = fmt_hz(
-        _front_body_hz(stack, st.set_value(st.Setup(), "vehicle.sprung_mass_kg", 1450.0))
+        _front_body_hz(stack, su.set_value(su.Setup(), "vehicle.sprung_mass_kg", 1450.0))
     )
     assert _wait_text(page, "#olley-front-body-hz", expected) == expected

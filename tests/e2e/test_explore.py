@@ -20,7 +20,8 @@ from olley_shared.schemas.half_car import HalfCarEquivalentsResponse
 from olley_shared.schemas.quarter_car import QuarterCarModesResponse
 from olley_shared.schemas.sweep import HalfCarSweepResponse
 from olley_ui import explore as ex
-from olley_ui import state as st
+from olley_ui import setup as su
+from olley_ui import share_link
 from olley_ui.readouts import fmt_hz
 
 from tests.e2e import harness as h
@@ -31,7 +32,7 @@ pytestmark = [pytest.mark.e2e, pytest.mark.slow, pytest.mark.timeout(180)]
 h.skip_module_without_browser()
 
 SCREENSHOT = h.REPO / "tests" / "e2e" / "artifacts" / "explore.png"
-SETUP = st.set_values(st.Setup(), {"speed_m_s": 40 / 3.6, "iso8608.road_class": "D"})
+SETUP = su.set_values(su.Setup(), {"speed_m_s": 40 / 3.6, "iso8608.road_class": "D"})
 
 READ_CHART = """() => {
     const charts = Object.values(window.__viserTestpoints?.uplots ?? {});
@@ -59,7 +60,7 @@ def _sweep(stack: tuple[h.Service, h.Service], request: Any) -> HalfCarSweepResp
     return HalfCarSweepResponse.model_validate_json(r.content)
 
 
-def _rear_body_hz(stack: tuple[h.Service, h.Service], setup: st.Setup) -> float:
+def _rear_body_hz(stack: tuple[h.Service, h.Service], setup: su.Setup) -> float:
     """The rear body frequency as a script gets it: the API's equivalents, then its modes."""
     r = httpx.post(
         f"{_api(stack)}/api/v1/half-car/equivalents", json=setup.vehicle.model_dump(mode="json")
@@ -96,7 +97,7 @@ def test_explore_runs_a_sweep_and_applies_the_optimum(
     carpet = ex.make_carpet(request, inputs, answer, current)
     traces = ex.carpet_traces(carpet, 0)
 
-    pg = h.open_dashboard(browser, h.ui_url(stack[1]) + "?" + st.setup_to_query(SETUP))
+    pg = h.open_dashboard(browser, h.ui_url(stack[1]) + "?" + share_link.setup_to_query(SETUP))
     try:
         h.close_notifications(pg)
         pg.get_by_role("tab", name="Explore", exact=True).click()
@@ -129,7 +130,7 @@ def test_explore_runs_a_sweep_and_applies_the_optimum(
         assert h.slider_value(pg, "Spring k_s [kN/m]") == 44.0  # the front stays
         assert h.slider_value(pg, "Damper c_sh [N·s/m]") == 3200.0
         # And the readouts follow the optimum's exact values.
-        applied = st.set_values(
+        applied = su.set_values(
             SETUP,
             {"vehicle.rear.spring_rate_n_per_m": spring, "vehicle.rear.damping_n_s_per_m": damper},
         )

@@ -19,7 +19,9 @@ from typing import Any
 import httpx
 import pytest
 from olley.api.report import full_car_simulation_request
-from olley_ui import state as st
+from olley_ui import report_request as rq
+from olley_ui import setup as su
+from olley_ui import sliders as sl
 from olley_ui.readouts import fmt_hz
 
 from tests.e2e import harness as h
@@ -32,9 +34,9 @@ SCREENSHOT = h.REPO / "tests" / "e2e" / "artifacts" / "full_car.png"
 BAR_LABEL = "Front anti-roll bar [kN·m/rad]"
 
 
-def _modes(stack: tuple[h.Service, h.Service], setup: st.Setup) -> dict[str, Any]:
+def _modes(stack: tuple[h.Service, h.Service], setup: su.Setup) -> dict[str, Any]:
     """``/full-car/modes`` of the setup's full car, asked for directly."""
-    body = st.full_car_vehicle(setup).model_dump(mode="json")
+    body = rq.full_car_vehicle(setup).model_dump(mode="json")
     r = httpx.post(f"{h.api_url(stack[0])}/api/v1/full-car/modes", json=body)
     r.raise_for_status()
     return dict(r.json())
@@ -73,8 +75,8 @@ def test_full_car_rolls_on_a_left_bump_and_its_bar_moves_rule_4(
     try:
         h.close_notifications(page)
         assert "/car/front_left_wheel" in h.scene_nodes(page)  # built, hidden for the half car
-        _pick(page, "Model", st.MODEL_LABELS["full"])
-        full = st.set_value(st.Setup(), "model", "full")
+        _pick(page, "Model", su.MODEL_LABELS["full"])
+        full = su.set_value(su.Setup(), "model", "full")
         modes = _modes(stack, full)
         roll_hz = fmt_hz(modes["roll_frequency_hz"])
         assert _wait(page, "#olley-roll-hz", None, roll_hz) == roll_hz
@@ -83,7 +85,7 @@ def test_full_car_rolls_on_a_left_bump_and_its_bar_moves_rule_4(
 
         # A bump under the left wheels only: the body rolls (left side up), not just pitches.
         page.get_by_role("tab", name="Road", exact=True).click()
-        _pick(page, "Road under", st.TRACK_LABELS["left"])
+        _pick(page, "Road under", su.TRACK_LABELS["left"])
         page.get_by_role("tab", name="Vehicle", exact=True).click()
         rolls: list[float] = []
         left_wheel_z: list[float] = []
@@ -104,7 +106,7 @@ def test_full_car_rolls_on_a_left_bump_and_its_bar_moves_rule_4(
         assert _wait(page, "#olley-rule4", "data-passed", passed0) == passed0
         h.press_slider(page, BAR_LABEL, key="End")
         assert h.slider_value(page, BAR_LABEL) == 100.0
-        stiff = st.set_value(full, "full.front_anti_roll_bar_n_m_per_rad", 100_000.0)
+        stiff = su.set_value(full, "full.front_anti_roll_bar_n_m_per_rad", 100_000.0)
         stiff_modes = _modes(stack, stiff)
         passed1 = str(stiff_modes["olley_rules"][3]["passed"]).lower()
         assert (passed0, passed1) == ("true", "false")
@@ -114,8 +116,8 @@ def test_full_car_rolls_on_a_left_bump_and_its_bar_moves_rule_4(
 
         # One change of the full car makes two requests, as the half car's: the report, then
         # once it rests the later one (the full car's random response), in the API's own log.
-        spec = st.SLIDER_BY_PATH["full.rear_anti_roll_bar_n_m_per_rad"]
-        rear = st.set_value(stiff, spec.path, spec.to_si(spec.step))  # one step up from 0
+        spec = sl.SLIDER_BY_PATH["full.rear_anti_roll_bar_n_m_per_rad"]
+        rear = su.set_value(stiff, spec.path, spec.to_si(spec.step))  # one step up from 0
         rear_hz = fmt_hz(_modes(stack, rear)["roll_frequency_hz"])  # (before the count)
         time.sleep(1.5)
         since = h.log_size(stack[0])
@@ -127,8 +129,8 @@ def test_full_car_rolls_on_a_left_bump_and_its_bar_moves_rule_4(
 
         # The Full car tab: the driver's a_w on two random tracks (isotropic), the API's.
         page.get_by_role("tab", name="Full car", exact=True).click()
-        stiff_left = st.set_value(stiff, "full.tracks", "left")
-        body = st.report_request(stiff_left, ["full_car_random_response"]).model_dump(mode="json")
+        stiff_left = su.set_value(stiff, "full.tracks", "left")
+        body = rq.report_request(stiff_left, ["full_car_random_response"]).model_dump(mode="json")
         r = httpx.post(f"{h.api_url(stack[0])}/api/v1/half-car/report", json=body)
         a_w = f"{r.json()['full_car_random_response']['weighted_seat_acceleration_rms_m_s2']:.3f}"
         assert _wait(page, "#olley-full-aw", None, a_w) == a_w
@@ -140,12 +142,12 @@ def test_full_car_rolls_on_a_left_bump_and_its_bar_moves_rule_4(
         h.press_slider(page, "Motion scale (drawing only) [×]", times=6)
         page.get_by_role("tab", name="Vehicle", exact=True).click()
         h.close_notifications(page)
-        left = st.set_value(full, "full.tracks", "left")
+        left = su.set_value(full, "full.tracks", "left")
         sim = httpx.post(
             f"{h.api_url(stack[0])}/api/v1/full-car/simulate",
             json=full_car_simulation_request(
-                st.report_request(
-                    st.set_value(left, "full.front_anti_roll_bar_n_m_per_rad", 100_000.0)
+                rq.report_request(
+                    su.set_value(left, "full.front_anti_roll_bar_n_m_per_rad", 100_000.0)
                 )
             ).model_dump(mode="json"),
         ).json()

@@ -22,7 +22,8 @@ import pytest
 from olley_shared.schemas.presets import Preset
 from olley_shared.schemas.report import HalfCarReport
 from olley_ui import lecture_tab as lt
-from olley_ui import state as st
+from olley_ui import report_request as rq
+from olley_ui import setup as su
 from olley_ui import tour
 from olley_ui.readouts import fmt_hz
 
@@ -45,8 +46,8 @@ def _presets(stack: tuple[h.Service, h.Service]) -> dict[str, Preset]:
     return {p["key"]: Preset.model_validate(p) for p in r.json()["presets"]}
 
 
-def _report(stack: tuple[h.Service, h.Service], setup: st.Setup) -> HalfCarReport:
-    body = st.report_request(setup).model_dump(mode="json")
+def _report(stack: tuple[h.Service, h.Service], setup: su.Setup) -> HalfCarReport:
+    body = rq.report_request(setup).model_dump(mode="json")
     r = httpx.post(f"{h.api_url(stack[0])}/api/v1/half-car/report", json=body, timeout=60.0)
     r.raise_for_status()
     return HalfCarReport.model_validate_json(r.content)

@@ -14,7 +14,8 @@ from olley.api.main import create_app
 from olley_shared.schemas.quarter_car import QuarterCarModesResponse, QuarterCarVehicle
 from olley_shared.vocabulary import ROAD_CLASSES
 from olley_ui import readouts as ro
-from olley_ui import state as st
+from olley_ui import report_request as rq
+from olley_ui import setup as su
 from olley_ui.client import ApiRejected, ApiUnavailable, OlleyApi
 
 LECTURE_QUARTER_CAR = QuarterCarVehicle(
@@ -51,8 +52,8 @@ def test_lecture_pitch_bounce_through_the_dashboard_report(api: OlleyApi) -> Non
     # The API puts springs and tires in series, so choose springs k_s = k k_t/(k_t − k) with
     # k_t = 400 kN/m.
     kt = 400e3
-    s = st.set_values(
-        st.Setup(),
+    s = su.set_values(
+        su.Setup(),
         {
             "vehicle.sprung_mass_kg": 2120.0,
             "vehicle.pitch_radius_of_gyration_m": 1.33,
@@ -64,7 +65,7 @@ def test_lecture_pitch_bounce_through_the_dashboard_report(api: OlleyApi) -> Non
             "vehicle.rear.tire_rate_n_per_m": kt,
         },
     )
-    pb = api.report(st.report_request(s, ["pitch_bounce"])).pitch_bounce
+    pb = api.report(rq.report_request(s, ["pitch_bounce"])).pitch_bounce
     assert pb is not None
     np.testing.assert_allclose([m.frequency_hz for m in pb.modes], [0.89, 1.04], atol=0.005)
     np.testing.assert_allclose([m.oscillation_centre_m for m in pb.modes], [-2.09, 0.84], atol=0.01)
@@ -76,7 +77,7 @@ def test_rejection_carries_the_api_message(api: OlleyApi) -> None:
         api.post("/quarter-car/modes", bad, QuarterCarModesResponse)
     assert info.value.status_code == 422
     assert "sprung_mass_kg" in info.value.message and "kg" in info.value.message
-    body = st.report_request(st.Setup(), ["simulation"])
+    body = rq.report_request(su.Setup(), ["simulation"])
     body = body.model_copy(
         update={"simulation": body.simulation.model_copy(update={"duration_s": 1000.0})}
     )  # 200 000 samples at 5 ms: over the cap
@@ -159,8 +160,8 @@ def test_the_runs_extremes_are_the_apis(api: OlleyApi) -> None:
     # A 12 cm, 0.6 m bump at 72 km/h: both tires leave the ground. The "Over the whole run"
     # table shows the API's extremes between the samples (issue 10): the travel, the lowest
     # load static + min dynamic, and the first lift-off time.
-    s = st.set_values(st.Setup(), {"bump.height_m": 0.12, "bump.length_m": 0.6, "speed_m_s": 20.0})
-    sim = api.report(st.report_request(s, ["simulation"])).simulation
+    s = su.set_values(su.Setup(), {"bump.height_m": 0.12, "bump.length_m": 0.6, "speed_m_s": 20.0})
+    sim = api.report(rq.report_request(s, ["simulation"])).simulation
     assert sim is not None
     assert sim.front_lift_off_time_s is not None
     page = ro.extremes_html(sim)

@@ -20,7 +20,7 @@ from olley_shared.schemas.sweep import (
     QuarterCarSweepRequest,
     QuarterCarSweepResponse,
 )
-from olley_ui import state as st
+from olley_ui import setup as su
 from olley_ui.client import ApiRejected, OlleyApi, api_path
 
 QUARTER = QuarterCarSweepRequest.model_validate(
@@ -39,7 +39,7 @@ QUARTER = QuarterCarSweepRequest.model_validate(
 )
 HALF = HalfCarSweepRequest.model_validate(
     {
-        "vehicle": st.Setup().vehicle,
+        "vehicle": su.Setup().vehicle,
         "road": {"kind": "iso8608", "road_class": "C"},
         "speed_m_s": 20.0,
         "parameters": {

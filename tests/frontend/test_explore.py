@@ -30,12 +30,12 @@ from olley_shared.schemas.sweep import HalfCarSweepResponse, JobAccepted
 from olley_ui import explore as ex
 from olley_ui import explorer as er
 from olley_ui import layout
-from olley_ui import state as st
+from olley_ui import setup as su
 from olley_ui.client import ApiRejected, OlleyApi
 
 from tests.e2e.harness import free_port
 
-LIMITED = st.set_values(st.Setup(), {"speed_m_s": 40 / 3.6, "iso8608.road_class": "D"})
+LIMITED = su.set_values(su.Setup(), {"speed_m_s": 40 / 3.6, "iso8608.road_class": "D"})
 """Class D at 40 km/h: the default 20 mm travel limit binds inside the default grid (rear
 spring × rear damper), so some designs are beyond it and the optimum lies on it."""
 
@@ -63,7 +63,7 @@ def _direct(http: TestClient, request: Any) -> HalfCarSweepResponse:
 
 
 def _random_response(
-    http: TestClient, setup: st.Setup, inputs: ex.SweepInputs
+    http: TestClient, setup: su.Setup, inputs: ex.SweepInputs
 ) -> HalfCarRandomResponse:
     """One design's figures from the API's random response (seat over the CG, 0.01-10 cycle/m)."""
     body = {
@@ -80,9 +80,9 @@ def _random_response(
     return HalfCarRandomResponse.model_validate_json(response.content)
 
 
-def _assert_figures_of(http: TestClient, design: ex.Design, setup: st.Setup, inputs: Any) -> None:
+def _assert_figures_of(http: TestClient, design: ex.Design, setup: su.Setup, inputs: Any) -> None:
     """The design's point is the random response of the setup's car with its values."""
-    rr = _random_response(http, st.set_values(setup, design.values), inputs)
+    rr = _random_response(http, su.set_values(setup, design.values), inputs)
     worse_load = max(rr.front.dynamic_to_static_load_ratio, rr.rear.dynamic_to_static_load_ratio)
     worse_travel = max(rr.front.suspension_travel_rms_m, rr.rear.suspension_travel_rms_m)
     np.testing.assert_allclose(design.comfort, rr.weighted_seat_acceleration_rms_m_s2, rtol=1e-9)
@@ -96,7 +96,7 @@ def _assert_figures_of(http: TestClient, design: ex.Design, setup: st.Setup, inp
 def test_the_request_sweeps_two_sliders_by_their_dotted_names(
     http: TestClient, api: OlleyApi
 ) -> None:
-    setup = st.Setup()
+    setup = su.Setup()
     inputs = ex.default_inputs(setup)
     assert (inputs.first.path, inputs.second.path) == ex.DEFAULT_PARAMETERS
     request = ex.sweep_request(setup, inputs)
@@ -133,7 +133,7 @@ def test_every_slider_of_the_car_can_be_swept(api: OlleyApi) -> None:
     assert len(ex.PARAMETER_PATHS) == 12  # the body's four, each axle's four
     assert set(ex.PARAMETER_LABELS.values()) == set(ex.PARAMETER_PATHS)
     assert ex.parameter_label("vehicle.rear.tire_rate_n_per_m") == "Rear tire k_tr"
-    setup = st.Setup()
+    setup = su.Setup()
     paths = ex.PARAMETER_PATHS
     for first, second in zip(paths, paths[1:] + paths[:1], strict=True):
         inputs = ex.SweepInputs(
@@ -150,7 +150,7 @@ def test_every_slider_of_the_car_can_be_swept(api: OlleyApi) -> None:
 
 
 def test_inputs_that_make_no_sweep_are_said_in_words() -> None:
-    setup = st.Setup()
+    setup = su.Setup()
     good = ex.default_inputs(setup)
     spring = good.first
     cases = {
@@ -319,9 +319,9 @@ def test_the_setup_moving_off_the_carpet_is_noticed(
     limited: tuple[ex.Carpet, HalfCarSweepResponse],
 ) -> None:
     carpet, _ = limited
-    swept_only = st.set_values(LIMITED, {"vehicle.rear.spring_rate_n_per_m": 30000.0})
+    swept_only = su.set_values(LIMITED, {"vehicle.rear.spring_rate_n_per_m": 30000.0})
     assert ex.changed_parameters(carpet, swept_only) == []
-    heavier = st.set_value(LIMITED, "vehicle.sprung_mass_kg", 1500.0)
+    heavier = su.set_value(LIMITED, "vehicle.sprung_mass_kg", 1500.0)
     assert ex.changed_parameters(carpet, heavier) == ["sprung mass"]
 
 
@@ -341,7 +341,7 @@ class _RecordingApi(OlleyApi):
         return job
 
 
-def _big(setup: st.Setup) -> ex.SweepInputs:
+def _big(setup: su.Setup) -> ex.SweepInputs:
     inputs = ex.default_inputs(setup)
     return dataclasses.replace(
         inputs,
@@ -386,7 +386,7 @@ def test_a_stale_background_sweep_is_cancelled(http: TestClient) -> None:
 
 
 def test_a_late_answer_in_the_request_is_dropped(api: OlleyApi) -> None:
-    request = ex.sweep_request(st.Setup(), ex.default_inputs(st.Setup()))
+    request = ex.sweep_request(su.Setup(), ex.default_inputs(su.Setup()))
     assert request.run == "foreground"
     calls = iter([False, True])  # fresh when asked, stale when answered
     assert er.run_sweep(api, request, is_stale=lambda: next(calls)) is None
@@ -428,7 +428,7 @@ def test_the_explorer_draws_a_sweep_and_applies_its_designs(
 
     def apply(values: Mapping[str, float]) -> None:
         applied.append(values)
-        setup[0] = st.set_values(setup[0], values)
+        setup[0] = su.set_values(setup[0], values)
         explorer.setup_changed(setup[0])
 
     explorer = er.Explorer(w, api=api, client=client, get_setup=lambda: setup[0], apply=apply)
@@ -463,13 +463,13 @@ def test_the_explorer_draws_a_sweep_and_applies_its_designs(
         explorer.apply_front(1)
         assert applied[-1] == carpet.front_design(1).values
         # A change off the carpet (the sprung mass) is said; the current point goes.
-        setup[0] = st.set_value(setup[0], "vehicle.sprung_mass_kg", 1500.0)
+        setup[0] = su.set_value(setup[0], "vehicle.sprung_mass_kg", 1500.0)
         explorer.setup_changed(setup[0])
         _wait(lambda: 'data-state="stale"' in w.status_html.content)
         assert explorer.carpet is not None and explorer.carpet.current is None
         assert "sprung mass" in w.status_html.content
         # The speed follows the setup's.
-        explorer.setup_changed(st.set_value(setup[0], "speed_m_s", 50 / 3.6))
+        explorer.setup_changed(su.set_value(setup[0], "speed_m_s", 50 / 3.6))
         assert w.speed.value == 50.0
     finally:
         explorer.close()

@@ -16,14 +16,16 @@ from olley.api import report
 from olley.api.main import create_app
 from olley_shared.schemas.report import FULL_CAR_SECTIONS
 from olley_ui import geometry as geo
-from olley_ui import layout, views
-from olley_ui import state as st
+from olley_ui import layout, share_link, views
+from olley_ui import report_request as rq
+from olley_ui import setup as su
+from olley_ui import sliders as sl
 from olley_ui.animation import full_car_tracks
 from olley_ui.client import OlleyApi
 from olley_ui.pipeline import Pipeline
 from olley_ui.readouts import fmt_hz
 
-FULL = st.set_value(st.Setup(), "model", "full")
+FULL = su.set_value(su.Setup(), "model", "full")
 
 
 @pytest.fixture(scope="module")
@@ -36,7 +38,7 @@ def _api(http: TestClient) -> OlleyApi:
 
 
 def test_full_car_wheels_are_half_the_half_cars_axles(http: TestClient) -> None:
-    setup = st.set_values(
+    setup = su.set_values(
         FULL,
         {
             "full.front_track_m": 1.55,
@@ -46,7 +48,7 @@ def test_full_car_wheels_are_half_the_half_cars_axles(http: TestClient) -> None:
             "full.rear_anti_roll_bar_n_m_per_rad": 3_000.0,
         },
     )
-    car = st.full_car_vehicle(setup)
+    car = rq.full_car_vehicle(setup)
     v = setup.vehicle
     for axle, half in ((car.front, v.front), (car.rear, v.rear)):
         assert axle.unsprung_mass_kg == half.unsprung_mass_kg / 2
@@ -67,30 +69,30 @@ def test_full_car_wheels_are_half_the_half_cars_axles(http: TestClient) -> None:
     assert half["sprung_mass_kg"] == pytest.approx(v.sprung_mass_kg)
 
 
-def _simulation_request(setup: st.Setup) -> Any:
+def _simulation_request(setup: su.Setup) -> Any:
     """The /full-car/simulate request that the setup's report implies."""
-    return report.full_car_simulation_request(st.report_request(setup))
+    return report.full_car_simulation_request(rq.report_request(setup))
 
 
 def test_simulation_request_follows_the_road_and_its_tracks() -> None:
-    left = st.set_value(FULL, "full.tracks", "left")
+    left = su.set_value(FULL, "full.tracks", "left")
     request = _simulation_request(left)
     assert request.tracks == "left" and request.road == left.bump
-    assert request.duration_s == pytest.approx(st.simulation_duration_s(left), abs=1e-3)
-    random = st.set_value(left, "road_kind", "random")
+    assert request.duration_s == pytest.approx(rq.simulation_duration_s(left), abs=1e-3)
+    random = su.set_value(left, "road_kind", "random")
     assert _simulation_request(random).tracks == "both"
     # The half car's report has no full car, and asks for none of its sections.
-    half = st.report_request(st.Setup())
+    half = rq.report_request(su.Setup())
     assert half.full_car is None and not set(half.sections) & set(FULL_CAR_SECTIONS)
 
 
 def test_share_link_keeps_the_full_car() -> None:
-    setup = st.set_values(
+    setup = su.set_values(
         FULL, {"full.tracks": "right", "full.front_anti_roll_bar_n_m_per_rad": 20_000.0}
     )
-    query = st.setup_to_query(setup)
+    query = share_link.setup_to_query(setup)
     assert "model=full" in query
-    back, problems = st.setup_from_query(query)
+    back, problems = share_link.setup_from_query(query)
     assert problems == [] and back == setup
 
 
@@ -100,32 +102,32 @@ def test_pipeline_asks_for_what_the_full_car_change_moves(http: TestClient) -> N
     # two requests hold for the full car too).
     api = _api(http)
     pipeline = Pipeline(api)
-    pipeline.report(st.Setup())
+    pipeline.report(su.Setup())
     assert api.requests_sent == 1
     slider = set(FULL_CAR_SECTIONS) - {"full_car_random_response"}
     answer = pipeline.report(FULL)  # the half car's sections are in hand
     assert api.requests_sent == 2 and answer.changed == slider
     assert answer.report.full_car_modes is not None and answer.report.simulation is not None
-    assert pipeline.needs(FULL, st.LATER_SECTIONS) == list(st.LATER_SECTIONS)
+    assert pipeline.needs(FULL, rq.LATER_SECTIONS) == list(rq.LATER_SECTIONS)
     later = pipeline.later(FULL)
     assert api.requests_sent == 3 and later.report.full_car_random_response is not None
     # The road's tracks: the full car's simulation alone.
-    left = st.set_value(FULL, "full.tracks", "left")
+    left = su.set_value(FULL, "full.tracks", "left")
     answer = pipeline.report(left)
     assert api.requests_sent == 4 and answer.changed == {"full_car_simulation"}
-    assert pipeline.needs(left, st.LATER_SECTIONS) == []
+    assert pipeline.needs(left, rq.LATER_SECTIONS) == []
     # An anti-roll bar: the full car's sections (the half car does not see it).
-    bar = st.set_value(left, "full.front_anti_roll_bar_n_m_per_rad", 30_000.0)
+    bar = su.set_value(left, "full.front_anti_roll_bar_n_m_per_rad", 30_000.0)
     answer = pipeline.report(bar)
     assert api.requests_sent == 5 and answer.changed == set(FULL_CAR_SECTIONS)
     assert answer.report.full_car_random_response is None  # (not the old bar's)
     # The random tracks' coherence: the full car's random response alone, later.
-    coherent = st.set_value(bar, "full.coherence", "independent")
+    coherent = su.set_value(bar, "full.coherence", "independent")
     answer = pipeline.report(coherent)
     # (the bar moves neither the half car's study nor its ride-limiting speed)
     assert answer.requests == 0
-    assert pipeline.needs(coherent, st.LATER_SECTIONS) == ["full_car_random_response"]
-    back = pipeline.report(st.set_value(bar, "model", "half"))
+    assert pipeline.needs(coherent, rq.LATER_SECTIONS) == ["full_car_random_response"]
+    back = pipeline.report(su.set_value(bar, "model", "half"))
     assert back.requests == 0 and back.changed >= slider
     assert back.report.full_car_modes is None
 
@@ -139,13 +141,13 @@ def test_readouts_show_the_roll_and_rule_4_of_the_full_car(http: TestClient) -> 
     pipeline = Pipeline(api)
     passed = {}
     for bar in (0.0, 60_000.0):
-        setup = st.set_value(FULL, "full.front_anti_roll_bar_n_m_per_rad", bar)
+        setup = su.set_value(FULL, "full.front_anti_roll_bar_n_m_per_rad", bar)
         answer = pipeline.report(setup)
         gui = _gui()
         views.draw_readouts(gui, answer)
         html = gui.readouts_html.content
         modes = http.post(
-            "/api/v1/full-car/modes", json=st.full_car_vehicle(setup).model_dump(mode="json")
+            "/api/v1/full-car/modes", json=rq.full_car_vehicle(setup).model_dump(mode="json")
         ).json()
         assert f'id="olley-roll-hz">{fmt_hz(modes["roll_frequency_hz"])}<' in html
         share = 100 * modes["front_roll_stiffness_share"]
@@ -157,12 +159,12 @@ def test_readouts_show_the_roll_and_rule_4_of_the_full_car(http: TestClient) -> 
     assert passed == {0.0: True, 60_000.0: False}
     # The half car's readouts show no roll block.
     gui = _gui()
-    views.draw_readouts(gui, pipeline.report(st.Setup()))
+    views.draw_readouts(gui, pipeline.report(su.Setup()))
     assert "olley-roll-hz" not in gui.readouts_html.content
 
 
 def test_a_left_bump_rolls_the_drawn_body(http: TestClient) -> None:
-    setup = st.set_value(FULL, "full.tracks", "left")
+    setup = su.set_value(FULL, "full.tracks", "left")
     sim = _api(http).full_car_simulate(_simulation_request(setup))
     track, full = full_car_tracks(sim, setup)
     assert np.max(np.abs(full.roll_rad)) > 1e-3
@@ -189,8 +191,8 @@ def test_a_left_bump_rolls_the_drawn_body(http: TestClient) -> None:
 
 
 def test_layout_hides_the_roll_frequency_slider_for_the_full_car() -> None:
-    handles: dict[str, Any] = {path: SimpleNamespace(visible=True) for path in st.SLIDER_BY_PATH}
-    choices: dict[str, Any] = {path: SimpleNamespace(visible=True) for path in st.CHOICES}
+    handles: dict[str, Any] = {path: SimpleNamespace(visible=True) for path in sl.SLIDER_BY_PATH}
+    choices: dict[str, Any] = {path: SimpleNamespace(visible=True) for path in su.CHOICES}
     gui: Any = SimpleNamespace(
         sliders=handles,
         choices=choices,
@@ -199,7 +201,7 @@ def test_layout_hides_the_roll_frequency_slider_for_the_full_car() -> None:
         full_folder=SimpleNamespace(visible=True),
         full_note_html=SimpleNamespace(visible=True),
     )
-    layout.show_road_widgets(gui, st.Setup())
+    layout.show_road_widgets(gui, su.Setup())
     assert handles["roll_frequency_hz"].visible and not gui.full_folder.visible
     assert not choices["full.tracks"].visible
     layout.show_road_widgets(gui, FULL)

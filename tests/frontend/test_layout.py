@@ -10,7 +10,8 @@ from typing import Any
 import pytest
 import viser
 from olley_ui import layout
-from olley_ui import state as st
+from olley_ui import setup as su
+from olley_ui import sliders as sl
 
 from tests.e2e.harness import free_port
 
@@ -20,39 +21,39 @@ def gui() -> Iterator[layout.Gui]:
     server = viser.ViserServer(host="127.0.0.1", port=free_port(), verbose=False)
     client: Any = SimpleNamespace(gui=server.gui)  # make_gui uses the client's GUI alone
     try:
-        yield layout.make_gui(client, st.Setup(), "light", 1.0)
+        yield layout.make_gui(client, su.Setup(), "light", 1.0)
     finally:
         server.stop()
 
 
 def test_every_slider_drives_its_path_with_its_unit(gui: layout.Gui) -> None:
-    assert set(gui.sliders) == set(st.SLIDER_BY_PATH)
+    assert set(gui.sliders) == set(sl.SLIDER_BY_PATH)
     for path, handle in gui.sliders.items():
-        spec = st.SLIDER_BY_PATH[path]
+        spec = sl.SLIDER_BY_PATH[path]
         assert handle.label == spec.gui_label
         assert (handle.min, handle.max, handle.step) == (spec.minimum, spec.maximum, spec.step)
-        assert handle.value == spec.to_display(st.get_value(st.Setup(), path))
+        assert handle.value == spec.to_display(su.get_value(su.Setup(), path))
 
 
 def test_every_choice_offers_its_values(gui: layout.Gui) -> None:
-    assert set(gui.choices) == set(st.CHOICES)
+    assert set(gui.choices) == set(su.CHOICES)
     for path, dropdown in gui.choices.items():
-        labels = [layout.CHOICE_LABELS[path][v] for v in st.CHOICES[path]]
+        labels = [layout.CHOICE_LABELS[path][v] for v in su.CHOICES[path]]
         assert list(dropdown.options) == labels
-        assert layout.choice_value(path, dropdown.value) == st.get_value(st.Setup(), path)
+        assert layout.choice_value(path, dropdown.value) == su.get_value(su.Setup(), path)
 
 
-@pytest.mark.parametrize("kind", st.DASHBOARD_ROAD_KINDS)
+@pytest.mark.parametrize("kind", su.DASHBOARD_ROAD_KINDS)
 def test_a_road_shows_its_own_sliders(gui: layout.Gui, kind: str) -> None:
-    layout.show_road_widgets(gui, st.set_value(st.Setup(), "road_kind", kind))
-    shown = {p for paths in st.ROAD_SLIDERS.values() for p in paths if gui.sliders[p].visible}
-    assert shown == set(st.ROAD_SLIDERS[kind])  # type: ignore[index]
+    layout.show_road_widgets(gui, su.set_value(su.Setup(), "road_kind", kind))
+    shown = {p for paths in sl.ROAD_SLIDERS.values() for p in paths if gui.sliders[p].visible}
+    assert shown == set(sl.ROAD_SLIDERS[kind])  # type: ignore[index]
     assert gui.random_button.visible == (kind != "random")
 
 
 def test_a_setup_is_shown_on_the_widgets(gui: layout.Gui) -> None:
-    s = st.set_values(
-        st.Setup(),
+    s = su.set_values(
+        su.Setup(),
         {
             "vehicle.front.spring_rate_n_per_m": 61_500.0,
             "psd_kind": "power_law",

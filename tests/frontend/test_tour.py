@@ -25,7 +25,9 @@ from olley.api.presets import PRESETS, preset
 from olley_shared.schemas.report import HalfCarReport
 from olley_ui import layout, presenter, tour
 from olley_ui import lecture_tab as lt
-from olley_ui import state as st
+from olley_ui import report_request as rq
+from olley_ui import setup as su
+from olley_ui import sliders as sl
 
 from tests.e2e.harness import free_port
 
@@ -41,7 +43,7 @@ def http() -> TestClient:
     return TestClient(create_app())
 
 
-def _setup(step: tour.Step) -> st.Setup:
+def _setup(step: tour.Step) -> su.Setup:
     p = preset(step.preset) if step.preset is not None else None
     return tour.step_setup(
         step,
@@ -50,8 +52,8 @@ def _setup(step: tour.Step) -> st.Setup:
     )
 
 
-def _report(http: TestClient, setup: st.Setup) -> HalfCarReport:
-    body = st.report_request(setup).model_dump(mode="json")
+def _report(http: TestClient, setup: su.Setup) -> HalfCarReport:
+    body = rq.report_request(setup).model_dump(mode="json")
     response = http.post("/api/v1/half-car/report", json=body)
     assert response.status_code == 200, response.text
     return HalfCarReport.model_validate(response.json())
@@ -89,16 +91,16 @@ def test_each_step_names_a_preset_that_exists(step: tour.Step) -> None:
 @pytest.mark.parametrize("step", tour.STEPS, ids=STEP_IDS)
 def test_each_step_sets_valid_paths_to_values_the_sliders_hold(step: tour.Step) -> None:
     for path, value in step.values:
-        if path in st.CHOICES:
-            assert value in st.CHOICES[path], (path, value)
+        if path in su.CHOICES:
+            assert value in su.CHOICES[path], (path, value)
         else:
-            assert path in st.SLIDER_BY_PATH, f"{path} is not a slider's path"
-            low, high = st.SLIDER_BY_PATH[path].range_si
+            assert path in sl.SLIDER_BY_PATH, f"{path} is not a slider's path"
+            low, high = sl.SLIDER_BY_PATH[path].range_si
             assert low <= value <= high, (path, value, (low, high))
-    setup = st.set_values(st.Setup(), step.setup_values)  # every path is the setup's
+    setup = su.set_values(su.Setup(), step.setup_values)  # every path is the setup's
     for path, value in step.values:
-        assert st.get_value(setup, path) == value
-    st.report_request(_setup(step))  # and the request of the step validates
+        assert su.get_value(setup, path) == value
+    rq.report_request(_setup(step))  # and the request of the step validates
 
 
 @pytest.mark.parametrize("step", tour.STEPS, ids=STEP_IDS)
@@ -113,7 +115,7 @@ def test_each_step_opens_a_plot_tab_and_names_a_readout_and_a_slide(step: tour.S
 
 
 def test_a_steps_setup_does_not_depend_on_the_steps_before() -> None:
-    after_all = st.Setup()
+    after_all = su.Setup()
     for step in tour.STEPS:
         p = preset(step.preset) if step.preset else None
         after_all = tour.step_setup(
@@ -135,7 +137,7 @@ def test_each_step_is_computed_by_the_api(http: TestClient, step: tour.Step) -> 
 def test_the_tours_plot_tabs_are_the_dashboards() -> None:
     server = viser.ViserServer(host="127.0.0.1", port=free_port(), verbose=False)
     try:
-        layout.make_gui(SimpleNamespace(gui=server.gui), st.Setup(), "light", 1.0)  # type: ignore[arg-type]
+        layout.make_gui(SimpleNamespace(gui=server.gui), su.Setup(), "light", 1.0)  # type: ignore[arg-type]
         labels = {
             label
             for panel in server.gui._panel_handle_from_uuid.values()
@@ -261,7 +263,7 @@ def tab() -> Iterator[tuple[layout.Gui, Any]]:
         gui=server.gui, _websock_connection=_Recorder(), atomic=contextlib.nullcontext
     )
     try:
-        yield layout.make_gui(client, st.Setup(), "light", 1.0), client
+        yield layout.make_gui(client, su.Setup(), "light", 1.0), client
     finally:
         server.stop()
 

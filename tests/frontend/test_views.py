@@ -14,7 +14,8 @@ from olley.api.main import create_app
 from olley_shared.schemas.comfort import JanewayResponse
 from olley_shared.schemas.report import LIMIT_CENTRES_HZ, REPORT_SECTIONS
 from olley_ui import layout, views
-from olley_ui import state as st
+from olley_ui import report_request as rq
+from olley_ui import setup as su
 from olley_ui.client import OlleyApi
 from olley_ui.pipeline import Answer, Pipeline
 from olley_ui.readouts import fmt_hz
@@ -49,8 +50,8 @@ def http() -> TestClient:
 @pytest.fixture(scope="module")
 def answer(http: TestClient) -> Answer:
     pipeline = Pipeline(OlleyApi("http://testserver", http=http))
-    pipeline.report(st.Setup())
-    return pipeline.later(st.Setup())  # its report holds every section of the setup
+    pipeline.report(su.Setup())
+    return pipeline.later(su.Setup())  # its report holds every section of the setup
 
 
 def test_every_panel_draws_the_apis_numbers(http: TestClient, answer: Answer) -> None:
@@ -103,13 +104,13 @@ def test_the_full_car_tab_draws_the_full_cars_curves_and_corners(http: TestClien
     # The Full car tab's curves are /full-car/frequency-response's at the driver's seat, in
     # phase and anti-phase; its table is /full-car/random-response's, per corner; the Time tab
     # plays /full-car/simulate's run. The half car shows a hint instead.
-    full = st.set_values(st.Setup(), {"model": "full", "full.front_anti_roll_bar_n_m_per_rad": 8e3})
+    full = su.set_values(su.Setup(), {"model": "full", "full.front_anti_roll_bar_n_m_per_rad": 8e3})
     pipeline = Pipeline(OlleyApi("http://testserver", http=http))
     pipeline.report(full)
     answer = pipeline.later(full)
     gui = _gui()
     views.draw(gui, dataclasses.replace(answer, changed=frozenset(REPORT_SECTIONS)))
-    vehicle = st.full_car_vehicle(full).model_dump(mode="json")
+    vehicle = rq.full_car_vehicle(full).model_dump(mode="json")
     curves = {}
     for inputs in ("in_phase", "anti_phase"):
         response = http.post(
@@ -119,8 +120,8 @@ def test_the_full_car_tab_draws_the_full_cars_curves_and_corners(http: TestClien
                 "speed_m_s": full.speed_m_s,
                 "inputs": inputs,
                 "seat_x_m": 0.0,
-                "seat_y_m": st.DRIVER_SEAT_Y_M,
-                **st.FREQUENCY_GRID,
+                "seat_y_m": rq.DRIVER_SEAT_Y_M,
+                **rq.FREQUENCY_GRID,
             },
         )
         assert response.status_code == 200, response.text
@@ -146,7 +147,7 @@ def test_the_full_car_tab_draws_the_full_cars_curves_and_corners(http: TestClien
             "speed_m_s": full.speed_m_s,
             "coherence": full.full.coherence,
             "seat_x_m": 0.0,
-            "seat_y_m": st.DRIVER_SEAT_Y_M,
+            "seat_y_m": rq.DRIVER_SEAT_Y_M,
             "n_min_cycles_per_m": 0.01,
             "n_max_cycles_per_m": 10.0,
         },
@@ -166,7 +167,7 @@ def test_the_full_car_tab_draws_the_full_cars_curves_and_corners(http: TestClien
     assert "roll" in kw["curve_labels"][2]
     assert "olley-full-max-roll-deg" in gui.time_html.content
     half = _gui()
-    views.draw_full_car(half, dataclasses.replace(answer, setup=st.Setup()))
+    views.draw_full_car(half, dataclasses.replace(answer, setup=su.Setup()))
     assert half.full_random_html.content == layout.FULL_CAR_HINT_HTML
 
 

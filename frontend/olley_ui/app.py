@@ -13,10 +13,10 @@ sliders. The modules, by responsibility:
 - :mod:`olley_ui.pipeline`: setup in, the API's typed report out (one request per change);
 - :mod:`olley_ui.views`: one drawing function per panel;
 - :mod:`olley_ui.animation`: the car driving the simulation;
-- :mod:`olley_ui.explore`: the Explore tab's design sweep: its requests, its carpet of comfort
-  against road holding, its widgets;
-- :mod:`olley_ui.explorer`: the Explore tab's sweeps (foreground or a background job, the newest
-  wins) and its designs applied to the sliders;
+- :mod:`olley_ui.explore`: the Explore tab's design sweep: its inputs and requests
+  (``inputs``), its carpet of comfort against road holding (``carpet``), its widgets
+  (``panel``), and its runs (``runs``: foreground or a background job, the newest wins; designs
+  applied to the sliders);
 - :mod:`olley_ui.session`: one tab, wiring the others together;
 - :mod:`olley_ui.health`, :mod:`olley_ui.client`, :mod:`olley_ui.viser_internals`.
 

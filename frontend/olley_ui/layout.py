@@ -13,11 +13,12 @@ from typing import Any, Final
 import viser
 from olley_shared.schemas.report import STUDY_FACTORS
 
-from olley_ui import explore, lecture_tab, share_link
+from olley_ui import lecture_tab, share_link
 from olley_ui import readouts as ro
 from olley_ui import report_request as rq
 from olley_ui import setup as su
 from olley_ui import sliders as sl
+from olley_ui.explore import panel as explore_panel
 from olley_ui.plots import (
     BOUNCE_ONLY_COLOR,
     EXCITATION_COLOR,
@@ -139,7 +140,7 @@ class Gui:
     study_curve_dropdown: Any
     study_html: Any
     time_html: Any
-    explore: explore.ExploreGui
+    explore: explore_panel.ExploreGui
     """The Explore tab's widgets (the design sweep)."""
     full_folder: Any = None
     """The full car's sliders (shown with the full car only)."""
@@ -498,7 +499,9 @@ def make_gui(
     for tab, icon in icons.items():
         with plots.add_tab(tab, icon) as tab_handle:
             if tab == "Explore":
-                extras["explore"] = explore.make_explore_gui(gui, tab_handle, setup, CLASS_LABELS)
+                extras["explore"] = explore_panel.make_explore_gui(
+                    gui, tab_handle, setup, CLASS_LABELS
+                )
                 continue
             if tab == "Study":
                 choice(

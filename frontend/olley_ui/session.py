@@ -5,8 +5,9 @@ slider names) and submits the setup to the tab's latest-wins worker. The worker 
 :class:`~olley_ui.pipeline.Pipeline` for the report (one request), draws the panels it changed
 and the new animation in one batch of messages, and, once the setup has rested, asks for the
 later sections (a second request: the ride-limiting speed and the parameter study). A newer
-setup skips whatever is left of an older one. The Explore tab (:class:`~olley_ui.explorer.Explorer`)
-runs its sweeps on workers of its own, follows the setup and hands back a design to apply.
+setup skips whatever is left of an older one. The Explore tab
+(:class:`~olley_ui.explore.runs.Explorer`) runs its sweeps on workers of its own, follows the
+setup and hands back a design to apply.
 """
 
 from __future__ import annotations
@@ -32,7 +33,7 @@ from olley_ui import setup as su
 from olley_ui import sliders as sl
 from olley_ui.animation import Animation
 from olley_ui.client import ApiError, ApiRejected, OlleyApi
-from olley_ui.explorer import Explorer
+from olley_ui.explore.runs import Explorer
 from olley_ui.health import HEALTH_INTERVAL_S, HealthMonitor
 from olley_ui.lecture_tab import Lecture
 from olley_ui.pipeline import Answer, Pipeline

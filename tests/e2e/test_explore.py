@@ -19,9 +19,10 @@ import pytest
 from olley_shared.schemas.half_car import HalfCarEquivalentsResponse
 from olley_shared.schemas.quarter_car import QuarterCarModesResponse
 from olley_shared.schemas.sweep import HalfCarSweepResponse
-from olley_ui import explore as ex
 from olley_ui import setup as su
 from olley_ui import share_link
+from olley_ui.explore import carpet as xc
+from olley_ui.explore import inputs as xi
 from olley_ui.readouts import fmt_hz
 
 from tests.e2e import harness as h
@@ -85,17 +86,17 @@ def _wait(check: Any, what: str, timeout_s: float = 30.0) -> Any:
 def test_explore_runs_a_sweep_and_applies_the_optimum(
     browser: Any, stack: tuple[h.Service, h.Service]
 ) -> None:
-    inputs = ex.default_inputs(SETUP)
-    request = ex.sweep_request(SETUP, inputs)
+    inputs = xi.default_inputs(SETUP)
+    request = xi.sweep_request(SETUP, inputs)
     answer = _sweep(stack, request)
     optimum = answer.optimum
     assert optimum is not None and optimum.feasible
     spring = optimum.design["rear.spring_rate_n_per_m"]
     damper = optimum.design["rear.damping_n_s_per_m"]
     assert isinstance(spring, float) and isinstance(damper, float)
-    current = _sweep(stack, ex.current_request(SETUP, inputs))
-    carpet = ex.make_carpet(request, inputs, answer, current)
-    traces = ex.carpet_traces(carpet, 0)
+    current = _sweep(stack, xi.current_request(SETUP, inputs))
+    carpet = xc.make_carpet(request, inputs, answer, current)
+    traces = xc.carpet_traces(carpet, 0)
 
     pg = h.open_dashboard(browser, h.ui_url(stack[1]) + "?" + share_link.setup_to_query(SETUP))
     try:
@@ -116,7 +117,7 @@ def test_explore_runs_a_sweep_and_applies_the_optimum(
         for t, ys in zip(traces, shown["ys"], strict=True):
             assert ys == pytest.approx(list(t.ys), rel=1e-12), t.label
         assert sorted(shown["x"]) == pytest.approx(sorted(x for t in traces for x in t.xs))
-        assert shown["ys"][-2] == pytest.approx([optimum.figures[ex.ROAD_HOLDING]])  # optimum
+        assert shown["ys"][-2] == pytest.approx([optimum.figures[xi.ROAD_HOLDING]])  # optimum
         assert any(label.endswith("(beyond the limit)") for label in shown["labels"])
 
         before = h.text(pg, "#olley-rear-body-hz")
@@ -144,7 +145,7 @@ def test_explore_runs_a_sweep_and_applies_the_optimum(
         _wait(
             lambda: (
                 (pg.evaluate(READ_CHART) or {"ys": [[]]})["ys"][-1]
-                == pytest.approx([optimum.figures[ex.ROAD_HOLDING]], rel=1e-9)
+                == pytest.approx([optimum.figures[xi.ROAD_HOLDING]], rel=1e-9)
             ),
             "the current design's point to reach the optimum",
         )

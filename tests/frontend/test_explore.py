@@ -27,11 +27,13 @@ from olley.api.config import Settings
 from olley.api.main import create_app
 from olley_shared.schemas.random_response import HalfCarRandomResponse
 from olley_shared.schemas.sweep import HalfCarSweepResponse, JobAccepted
-from olley_ui import explore as ex
-from olley_ui import explorer as er
 from olley_ui import layout
 from olley_ui import setup as su
 from olley_ui.client import ApiRejected, OlleyApi
+from olley_ui.explore import carpet as xc
+from olley_ui.explore import inputs as xi
+from olley_ui.explore import panel as xp
+from olley_ui.explore import runs as xr
 
 from tests.e2e.harness import free_port
 
@@ -63,7 +65,7 @@ def _direct(http: TestClient, request: Any) -> HalfCarSweepResponse:
 
 
 def _random_response(
-    http: TestClient, setup: su.Setup, inputs: ex.SweepInputs
+    http: TestClient, setup: su.Setup, inputs: xi.SweepInputs
 ) -> HalfCarRandomResponse:
     """One design's figures from the API's random response (seat over the CG, 0.01-10 cycle/m)."""
     body = {
@@ -80,7 +82,7 @@ def _random_response(
     return HalfCarRandomResponse.model_validate_json(response.content)
 
 
-def _assert_figures_of(http: TestClient, design: ex.Design, setup: su.Setup, inputs: Any) -> None:
+def _assert_figures_of(http: TestClient, design: xc.Design, setup: su.Setup, inputs: Any) -> None:
     """The design's point is the random response of the setup's car with its values."""
     rr = _random_response(http, su.set_values(setup, design.values), inputs)
     worse_load = max(rr.front.dynamic_to_static_load_ratio, rr.rear.dynamic_to_static_load_ratio)
@@ -97,9 +99,9 @@ def test_the_request_sweeps_two_sliders_by_their_dotted_names(
     http: TestClient, api: OlleyApi
 ) -> None:
     setup = su.Setup()
-    inputs = ex.default_inputs(setup)
-    assert (inputs.first.path, inputs.second.path) == ex.DEFAULT_PARAMETERS
-    request = ex.sweep_request(setup, inputs)
+    inputs = xi.default_inputs(setup)
+    assert (inputs.first.path, inputs.second.path) == xi.DEFAULT_PARAMETERS
+    request = xi.sweep_request(setup, inputs)
     swept = request.parameters.swept()
     assert list(swept) == ["rear.spring_rate_n_per_m", "rear.damping_n_s_per_m"]
     # ½× to 2× the current 46 kN/m and 2800 N·s/m, 12 values each, on the sliders' steps, in SI.
@@ -121,7 +123,7 @@ def test_the_request_sweeps_two_sliders_by_their_dotted_names(
     assert answer.count == 144
     assert answer.designs["rear.spring_rate_n_per_m"][:13] == [23000.0] * 12 + [springs[1]]
     # The current design alone: the two parameters at the setup's values, no optimum.
-    current = ex.current_request(setup, inputs)
+    current = xi.current_request(setup, inputs)
     assert current.parameters.swept() == {
         "rear.spring_rate_n_per_m": [46000.0],
         "rear.damping_n_s_per_m": [2800.0],
@@ -130,28 +132,28 @@ def test_the_request_sweeps_two_sliders_by_their_dotted_names(
 
 
 def test_every_slider_of_the_car_can_be_swept(api: OlleyApi) -> None:
-    assert len(ex.PARAMETER_PATHS) == 12  # the body's four, each axle's four
-    assert set(ex.PARAMETER_LABELS.values()) == set(ex.PARAMETER_PATHS)
-    assert ex.parameter_label("vehicle.rear.tire_rate_n_per_m") == "Rear tire k_tr"
+    assert len(xi.PARAMETER_PATHS) == 12  # the body's four, each axle's four
+    assert set(xi.PARAMETER_LABELS.values()) == set(xi.PARAMETER_PATHS)
+    assert xi.parameter_label("vehicle.rear.tire_rate_n_per_m") == "Rear tire k_tr"
     setup = su.Setup()
-    paths = ex.PARAMETER_PATHS
+    paths = xi.PARAMETER_PATHS
     for first, second in zip(paths, paths[1:] + paths[:1], strict=True):
-        inputs = ex.SweepInputs(
-            ex.default_axis(setup, first, 2),
-            ex.default_axis(setup, second, 2),
+        inputs = xi.SweepInputs(
+            xi.default_axis(setup, first, 2),
+            xi.default_axis(setup, second, 2),
             "C",
             setup.speed_m_s,
             None,
         )
-        answer = api.half_car_sweep(ex.sweep_request(setup, inputs))
+        answer = api.half_car_sweep(xi.sweep_request(setup, inputs))
         assert answer.count == 4
-        assert set(answer.designs) == {ex.sweep_name(first), ex.sweep_name(second)}
-        assert ex.setup_path(ex.sweep_name(first)) == first
+        assert set(answer.designs) == {xi.sweep_name(first), xi.sweep_name(second)}
+        assert xi.setup_path(xi.sweep_name(first)) == first
 
 
 def test_inputs_that_make_no_sweep_are_said_in_words() -> None:
     setup = su.Setup()
-    good = ex.default_inputs(setup)
+    good = xi.default_inputs(setup)
     spring = good.first
     cases = {
         "two different parameters": dataclasses.replace(good, second=spring),
@@ -169,39 +171,39 @@ def test_inputs_that_make_no_sweep_are_said_in_words() -> None:
         ),
     }
     for words, inputs in cases.items():
-        with pytest.raises(ex.SweepInputError, match=words):
-            ex.sweep_request(setup, inputs)
+        with pytest.raises(xi.SweepInputError, match=words):
+            xi.sweep_request(setup, inputs)
 
 
 def test_no_travel_limit_is_no_constraint_and_the_front_of_all_designs(api: OlleyApi) -> None:
-    inputs = dataclasses.replace(ex.default_inputs(LIMITED), travel_limit_m=None)
-    request = ex.sweep_request(LIMITED, inputs)
+    inputs = dataclasses.replace(xi.default_inputs(LIMITED), travel_limit_m=None)
+    request = xi.sweep_request(LIMITED, inputs)
     assert request.constraints == {}
     answer = api.half_car_sweep(request)
-    carpet = ex.make_carpet(request, inputs, answer)
+    carpet = xc.make_carpet(request, inputs, answer)
     assert carpet.front == tuple(answer.pareto_front)
     assert all(d.feasible for d in carpet.designs)
-    assert not [t for t in ex.carpet_traces(carpet) if t.color == ex.GREY]
+    assert not [t for t in xc.carpet_traces(carpet) if t.color == xc.GREY]
 
 
 # --- The carpet ----------------------------------------------------------------------------------
 
 
 @pytest.fixture(scope="module")
-def limited(http: TestClient, api: OlleyApi) -> tuple[ex.Carpet, HalfCarSweepResponse]:
-    inputs = ex.default_inputs(LIMITED)
-    request = ex.sweep_request(LIMITED, inputs)
+def limited(http: TestClient, api: OlleyApi) -> tuple[xc.Carpet, HalfCarSweepResponse]:
+    inputs = xi.default_inputs(LIMITED)
+    request = xi.sweep_request(LIMITED, inputs)
     answer = api.half_car_sweep(request)
-    current = api.half_car_sweep(ex.current_request(LIMITED, inputs))
-    return ex.make_carpet(request, inputs, answer, current), _direct(http, request)
+    current = api.half_car_sweep(xi.current_request(LIMITED, inputs))
+    return xc.make_carpet(request, inputs, answer, current), _direct(http, request)
 
 
 def test_lines_of_constant_value_of_each_parameter(
-    http: TestClient, limited: tuple[ex.Carpet, HalfCarSweepResponse]
+    http: TestClient, limited: tuple[xc.Carpet, HalfCarSweepResponse]
 ) -> None:
     carpet, direct = limited
-    springs, dampers = (direct.designs[ex.sweep_name(p)] for p in carpet.paths)
-    comfort, holding = ex.figure(direct, ex.COMFORT), ex.figure(direct, ex.ROAD_HOLDING)
+    springs, dampers = (direct.designs[xi.sweep_name(p)] for p in carpet.paths)
+    comfort, holding = xc.figure(direct, xi.COMFORT), xc.figure(direct, xi.ROAD_HOLDING)
     for family, (held, along) in enumerate(((springs, dampers), (dampers, springs))):
         lines = [ln for ln in carpet.lines if ln.family == family]
         assert len(lines) == 12  # one line per value of the parameter held
@@ -221,40 +223,40 @@ def test_lines_of_constant_value_of_each_parameter(
 
 
 def test_the_front_and_the_designs_beyond_the_limit(
-    limited: tuple[ex.Carpet, HalfCarSweepResponse],
+    limited: tuple[xc.Carpet, HalfCarSweepResponse],
 ) -> None:
     carpet, direct = limited
     limit = carpet.inputs.travel_limit_m
     assert limit == 0.02
     beyond = {k for k, d in enumerate(carpet.designs) if not d.feasible}
-    assert beyond == {k for k, t in enumerate(ex.figure(direct, ex.TRAVEL)) if t > limit}
+    assert beyond == {k for k, t in enumerate(xc.figure(direct, xi.TRAVEL)) if t > limit}
     assert 0 < len(beyond) < direct.count  # the limit binds inside the grid
     assert carpet.front == tuple(direct.feasible_pareto_front or ())
     assert len(carpet.front) >= 2 and all(carpet.designs[k].feasible for k in carpet.front)
     comfort = [carpet.designs[k].comfort for k in carpet.front]
     assert comfort == sorted(comfort)  # from the most comfortable on
-    traces = ex.carpet_traces(carpet, selected=1)
+    traces = xc.carpet_traces(carpet, selected=1)
     point = {(d.comfort, d.road_holding): d for d in carpet.designs}
-    grey = [t for t in traces if t.color == ex.GREY]
-    lines = [t for t in traces[: -ex.MARKER_TRACES - 1] if t.color != ex.GREY]
+    grey = [t for t in traces if t.color == xc.GREY]
+    lines = [t for t in traces[: -xc.MARKER_TRACES - 1] if t.color != xc.GREY]
     assert grey and lines
     for t in grey:  # every grey segment has an end beyond the limit
         ends = [point[p].feasible for p in zip(t.xs, t.ys, strict=True)]
         assert all(not (a and b) for a, b in itertools.pairwise(ends))
     for t in lines:  # every coloured segment is within it
         assert all(point[p].feasible for p in zip(t.xs, t.ys, strict=True))
-    front_trace = traces[-ex.MARKER_TRACES - 1]
+    front_trace = traces[-xc.MARKER_TRACES - 1]
     assert front_trace.label == "Pareto front" and front_trace.point_size > 0
     assert list(zip(front_trace.xs, front_trace.ys, strict=True)) == [
         (carpet.designs[k].comfort, carpet.designs[k].road_holding) for k in carpet.front
     ]
     # The lines of a family shade from light to dark with the value held.
     family0 = {t.color for t in lines if t.label.startswith("Rear spring")}
-    assert ex.line_color(0, 0, 12) in family0 and ex.line_color(0, 11, 12) in family0
+    assert xc.line_color(0, 0, 12) in family0 and xc.line_color(0, 11, 12) in family0
 
 
 def test_the_current_design_and_the_optimum_are_marked(
-    http: TestClient, limited: tuple[ex.Carpet, HalfCarSweepResponse]
+    http: TestClient, limited: tuple[xc.Carpet, HalfCarSweepResponse]
 ) -> None:
     carpet, direct = limited
     assert carpet.current is not None and carpet.optimum is not None
@@ -265,16 +267,16 @@ def test_the_current_design_and_the_optimum_are_marked(
     _assert_figures_of(http, carpet.current, LIMITED, carpet.inputs)
     opt = direct.optimum
     assert opt is not None and opt.success and opt.feasible
-    assert carpet.optimum.values == {ex.setup_path(k): v for k, v in opt.design.items()}
+    assert carpet.optimum.values == {xi.setup_path(k): v for k, v in opt.design.items()}
     assert (carpet.optimum.comfort, carpet.optimum.road_holding) == (
-        opt.figures[ex.COMFORT],
-        opt.figures[ex.ROAD_HOLDING],
+        opt.figures[xi.COMFORT],
+        opt.figures[xi.ROAD_HOLDING],
     )
     _assert_figures_of(http, carpet.optimum, LIMITED, carpet.inputs)
     # The optimum beats every design of the grid within the limit, and lies on the limit.
     assert carpet.optimum.comfort <= min(d.comfort for d in carpet.designs if d.feasible)
     np.testing.assert_allclose(carpet.optimum.travel_m, 0.02, rtol=1e-6)
-    picked, optimum, current = ex.carpet_traces(carpet, selected=2)[-ex.MARKER_TRACES :]
+    picked, optimum, current = xc.carpet_traces(carpet, selected=2)[-xc.MARKER_TRACES :]
     chosen = carpet.front_design(2)
     assert (picked.xs, picked.ys) == ((chosen.comfort,), (chosen.road_holding,))
     assert (current.xs, current.ys) == ((carpet.current.comfort,), (carpet.current.road_holding,))
@@ -282,16 +284,16 @@ def test_the_current_design_and_the_optimum_are_marked(
     assert not (picked.line or current.line or optimum.line)
     # Without a current design or a pick, the markers are there but empty (the same series).
     bare = dataclasses.replace(carpet, current=None)
-    assert [len(t.xs) for t in ex.carpet_traces(bare)[-ex.MARKER_TRACES :]] == [0, 1, 0]
+    assert [len(t.xs) for t in xc.carpet_traces(bare)[-xc.MARKER_TRACES :]] == [0, 1, 0]
 
 
 def test_the_chart_data_gives_each_trace_its_own_block(
-    limited: tuple[ex.Carpet, HalfCarSweepResponse],
+    limited: tuple[xc.Carpet, HalfCarSweepResponse],
 ) -> None:
     carpet, _ = limited
-    traces = ex.carpet_traces(carpet, selected=0)
-    data = ex.chart_data(traces)
-    series = ex.chart_series(traces)
+    traces = xc.carpet_traces(carpet, selected=0)
+    data = xc.chart_data(traces)
+    series = xc.chart_series(traces)
     assert len(data) == len(series) == len(traces) + 1
     n = sum(len(t.xs) for t in traces)
     assert all(a.shape == (n,) for a in data)
@@ -305,24 +307,24 @@ def test_the_chart_data_gives_each_trace_its_own_block(
         assert list(y[start : start + k]) == list(t.ys)
         assert np.isnan(np.delete(y, range(start, start + k))).all()
         start += k
-    (x_lo, x_hi), (y_lo, y_hi) = ex.chart_ranges(carpet)
+    (x_lo, x_hi), (y_lo, y_hi) = xc.chart_ranges(carpet)
     assert x_lo < np.nanmin(data[0]) and np.nanmax(data[0]) < x_hi
     assert y_lo < np.nanmin(data[1:]) and np.nanmax(data[1:]) < y_hi
-    assert ex.chart_scales(carpet)["x"]["range"] == (x_lo, x_hi)  # fixed: x is in blocks
-    assert [a["label"] for a in ex.chart_axes()] == [
+    assert xc.chart_scales(carpet)["x"]["range"] == (x_lo, x_hi)  # fixed: x is in blocks
+    assert [a["label"] for a in xc.chart_axes()] == [
         "comfort: weighted seat acceleration a_w [m/s²]",
         "road holding: dyn./static tire load, worse axle [-]",
     ]
 
 
 def test_the_setup_moving_off_the_carpet_is_noticed(
-    limited: tuple[ex.Carpet, HalfCarSweepResponse],
+    limited: tuple[xc.Carpet, HalfCarSweepResponse],
 ) -> None:
     carpet, _ = limited
     swept_only = su.set_values(LIMITED, {"vehicle.rear.spring_rate_n_per_m": 30000.0})
-    assert ex.changed_parameters(carpet, swept_only) == []
+    assert xc.changed_parameters(carpet, swept_only) == []
     heavier = su.set_value(LIMITED, "vehicle.sprung_mass_kg", 1500.0)
-    assert ex.changed_parameters(carpet, heavier) == ["sprung mass"]
+    assert xc.changed_parameters(carpet, heavier) == ["sprung mass"]
 
 
 # --- Running: foreground, background, cancelled -------------------------------------------------
@@ -341,8 +343,8 @@ class _RecordingApi(OlleyApi):
         return job
 
 
-def _big(setup: su.Setup) -> ex.SweepInputs:
-    inputs = ex.default_inputs(setup)
+def _big(setup: su.Setup) -> xi.SweepInputs:
+    inputs = xi.default_inputs(setup)
     return dataclasses.replace(
         inputs,
         first=dataclasses.replace(inputs.first, count=20),
@@ -353,19 +355,19 @@ def _big(setup: su.Setup) -> ex.SweepInputs:
 def test_a_large_grid_runs_as_a_background_job_with_its_progress(http: TestClient) -> None:
     api = _RecordingApi(http)
     inputs = _big(LIMITED)
-    request = ex.sweep_request(LIMITED, inputs)
-    assert request.grid_size() == 400 >= ex.BACKGROUND_FROM_DESIGNS
+    request = xi.sweep_request(LIMITED, inputs)
+    assert request.grid_size() == 400 >= xi.BACKGROUND_FROM_DESIGNS
     assert request.run == "background"
     progress: list[float] = []
-    answer = er.run_sweep(api, request, on_progress=progress.append)
+    answer = xr.run_sweep(api, request, on_progress=progress.append)
     assert answer is not None and answer.count == 400
     assert progress and progress == sorted(progress) and 0.0 <= progress[0] <= progress[-1] == 1.0
     # The same answer as the sweep in the request.
     direct = _direct(http, request.model_copy(update={"run": "foreground"}))
     assert answer.designs == direct.designs and answer.pareto_front == direct.pareto_front
     assert answer.feasible == direct.feasible
-    for name in (ex.COMFORT, ex.ROAD_HOLDING, ex.TRAVEL):
-        assert ex.figure(answer, name) == ex.figure(direct, name)
+    for name in (xi.COMFORT, xi.ROAD_HOLDING, xi.TRAVEL):
+        assert xc.figure(answer, name) == xc.figure(direct, name)
     # Fetched, the job is deleted.
     (job,) = api.jobs
     with pytest.raises(ApiRejected) as gone:
@@ -375,9 +377,9 @@ def test_a_large_grid_runs_as_a_background_job_with_its_progress(http: TestClien
 
 def test_a_stale_background_sweep_is_cancelled(http: TestClient) -> None:
     api = _RecordingApi(http)
-    request = ex.sweep_request(LIMITED, _big(LIMITED))
+    request = xi.sweep_request(LIMITED, _big(LIMITED))
     polls: list[float] = []
-    got = er.run_sweep(api, request, is_stale=lambda: bool(polls), on_progress=polls.append)
+    got = xr.run_sweep(api, request, is_stale=lambda: bool(polls), on_progress=polls.append)
     assert got is None and len(polls) == 1  # stale after the first poll
     (job,) = api.jobs
     with pytest.raises(ApiRejected) as gone:
@@ -386,11 +388,11 @@ def test_a_stale_background_sweep_is_cancelled(http: TestClient) -> None:
 
 
 def test_a_late_answer_in_the_request_is_dropped(api: OlleyApi) -> None:
-    request = ex.sweep_request(su.Setup(), ex.default_inputs(su.Setup()))
+    request = xi.sweep_request(su.Setup(), xi.default_inputs(su.Setup()))
     assert request.run == "foreground"
     calls = iter([False, True])  # fresh when asked, stale when answered
-    assert er.run_sweep(api, request, is_stale=lambda: next(calls)) is None
-    assert er.run_sweep(api, request, is_stale=lambda: True) is None
+    assert xr.run_sweep(api, request, is_stale=lambda: next(calls)) is None
+    assert xr.run_sweep(api, request, is_stale=lambda: True) is None
 
 
 # --- The explorer on a real viser GUI ----------------------------------------------------------
@@ -420,7 +422,7 @@ def test_the_explorer_draws_a_sweep_and_applies_its_designs(
     )
     gui = layout.make_gui(client, LIMITED, "light", 1.0)
     w = gui.explore
-    assert ex.PARAMETER_LABELS[w.parameters[0].value] == "vehicle.rear.spring_rate_n_per_m"
+    assert xi.PARAMETER_LABELS[w.parameters[0].value] == "vehicle.rear.spring_rate_n_per_m"
     assert w.road.value == layout.CLASS_LABELS["D"] and w.speed.value == 40.0
     assert w.optimum_button.disabled and w.apply_button.disabled and not w.chart.visible
     setup = [LIMITED]
@@ -431,7 +433,7 @@ def test_the_explorer_draws_a_sweep_and_applies_its_designs(
         setup[0] = su.set_values(setup[0], values)
         explorer.setup_changed(setup[0])
 
-    explorer = er.Explorer(w, api=api, client=client, get_setup=lambda: setup[0], apply=apply)
+    explorer = xr.Explorer(w, api=api, client=client, get_setup=lambda: setup[0], apply=apply)
     try:
         explorer.run()
         assert w.progress.visible
@@ -439,10 +441,10 @@ def test_the_explorer_draws_a_sweep_and_applies_its_designs(
         carpet = explorer.carpet
         assert carpet is not None and not w.progress.visible
         assert w.chart.visible and w.chart.title.startswith("Comfort vs road holding")
-        traces = ex.carpet_traces(carpet, 0)
+        traces = xc.carpet_traces(carpet, 0)
         assert len(w.chart.series) == len(traces) + 1
-        np.testing.assert_array_equal(w.chart.data[0], ex.chart_data(traces)[0])
-        assert w.front_dropdown.options == tuple(ex.front_options(carpet))
+        np.testing.assert_array_equal(w.chart.data[0], xc.chart_data(traces)[0])
+        assert w.front_dropdown.options == tuple(xp.front_options(carpet))
         assert not w.optimum_button.disabled and not w.apply_button.disabled
         assert 'data-state="done"' in w.status_html.content
         # Apply the optimum: the session gets its values, and the current design's point
@@ -484,7 +486,7 @@ def test_a_new_sweep_replaces_the_one_running(
     gui = layout.make_gui(client, LIMITED, "light", 1.0)
     w = gui.explore
     api = _RecordingApi(http)
-    explorer = er.Explorer(w, api=api, client=client, get_setup=lambda: LIMITED, apply=print)
+    explorer = xr.Explorer(w, api=api, client=client, get_setup=lambda: LIMITED, apply=print)
     try:
         w.counts[0].value = 20
         w.counts[1].value = 20  # 400 designs: a background job

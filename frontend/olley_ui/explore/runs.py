@@ -1,12 +1,14 @@
-"""The Explore tab of one browser tab: its callbacks, its sweeps and the current design's point.
+"""The Explore tab's runs, for one browser tab: its callbacks, its sweeps and the current
+design's point.
 
 :func:`run_sweep` is the sweep's data path: one ``POST /half-car/sweep`` answered in the request,
 or, for a large grid, a background job that it follows (``GET`` its status for the progress bar,
 then its result) and deletes at the end, also when a newer sweep makes it stale. The
-:class:`Explorer` wires the widgets of :mod:`olley_ui.explore` and runs two latest-wins workers:
-one for the sweeps (a new sweep makes the old one stale: its job is deleted, a late answer is
-dropped) and one for the current design's point, asked for once the sliders rest. Its sliders are
-the session's: "Apply" hands a design to the session, which sets them as a preset does.
+:class:`Explorer` wires the widgets of :mod:`olley_ui.explore.panel` and runs two latest-wins
+workers: one for the sweeps (a new sweep makes the old one stale: its job is deleted, a late
+answer is dropped) and one for the current design's point, asked for once the sliders rest. Its
+sliders are the session's: "Apply" hands a design to the session, which sets them as a preset
+does.
 """
 
 from __future__ import annotations
@@ -24,13 +26,9 @@ from olley_shared.schemas.sweep import HalfCarSweepRequest, HalfCarSweepResponse
 from olley_ui import setup as su
 from olley_ui import sliders as sl
 from olley_ui.client import ApiError, OlleyApi
-from olley_ui.explore import (
+from olley_ui.explore.carpet import (
     CHART_HEIGHT_PX,
-    PARAMETER_LABELS,
     Carpet,
-    ExploreGui,
-    SweepInputError,
-    SweepInputs,
     carpet_traces,
     changed_parameters,
     chart_axes,
@@ -39,17 +37,25 @@ from olley_ui.explore import (
     chart_series,
     chart_title,
     current_design,
+    make_carpet,
+)
+from olley_ui.explore.inputs import (
+    PARAMETER_LABELS,
+    SweepInputError,
+    SweepInputs,
     current_request,
     default_axis,
+    sweep_request,
+)
+from olley_ui.explore.panel import (
+    ExploreGui,
     design_html,
     front_options,
     legend_html,
-    make_carpet,
     read_inputs,
     show_axis,
     status_html,
     summary_text,
-    sweep_request,
 )
 from olley_ui.worker import LatestWinsWorker
 

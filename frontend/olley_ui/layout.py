@@ -7,7 +7,7 @@ and :func:`show_road_widgets` shows the widgets that the chosen road, PSD and ti
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any, Final
 
 import viser
@@ -152,9 +152,12 @@ class Gui:
     """The Full car tab's figures per corner on two random tracks (or a hint: choose it)."""
 
 
-def _chart_specs() -> dict[str, tuple[str, PlotSpec, int]]:
-    """Every chart: its tab, its spec and its height [px]."""
-    exc = Marker("road excitation", EXCITATION_COLOR, dash=(6, 4))
+_EXCITATION = Marker("road excitation", EXCITATION_COLOR, dash=(6, 4))
+"""The road's excitation frequency, marked on every frequency chart."""
+
+
+def _transmissibility_specs() -> dict[str, tuple[str, PlotSpec, int]]:
+    """The Comfort and Road holding tabs: each axle's quarter car, front and rear."""
     fr = (Curve("front", FRONT_COLOR), Curve("rear", REAR_COLOR))
     h = PLOT_HEIGHT_PX
     return {
@@ -164,18 +167,18 @@ def _chart_specs() -> dict[str, tuple[str, PlotSpec, int]]:
                 "Body transmissibility (quarter car of each axle)",
                 "|Z1/Z0| [m/m]",
                 curves=fr,
-                markers=(exc,),
+                markers=(_EXCITATION,),
             ),
             h,
         ),
         "wheel": (
             "Comfort",
-            PlotSpec("Wheel transmissibility", "|Z2/Z0| [m/m]", curves=fr, markers=(exc,)),
+            PlotSpec("Wheel transmissibility", "|Z2/Z0| [m/m]", curves=fr, markers=(_EXCITATION,)),
             h,
         ),
         "travel": (
             "Road holding",
-            PlotSpec("Suspension travel", "|Z1−Z2|/|Z0| [m/m]", curves=fr, markers=(exc,)),
+            PlotSpec("Suspension travel", "|Z1−Z2|/|Z0| [m/m]", curves=fr, markers=(_EXCITATION,)),
             h,
         ),
         "load": (
@@ -184,10 +187,17 @@ def _chart_specs() -> dict[str, tuple[str, PlotSpec, int]]:
                 "Dynamic tire load per axle (both tires)",
                 "load per road [kN/m]",
                 curves=fr,
-                markers=(exc,),
+                markers=(_EXCITATION,),
             ),
             h,
         ),
+    }
+
+
+def _wheelbase_specs() -> dict[str, tuple[str, PlotSpec, int]]:
+    """The Wheelbase tab: the wheelbase filter and the half car at the current speed."""
+    h = PLOT_HEIGHT_PX
+    return {
         "wheelbase": (
             "Wheelbase",
             PlotSpec(
@@ -202,7 +212,7 @@ def _chart_specs() -> dict[str, tuple[str, PlotSpec, int]]:
                 markers=(
                     Marker("bounce only (λ = L/k)", BOUNCE_ONLY_COLOR, dash=(2, 3)),
                     Marker("pitch only (λ = 2L/(2k+1))", PITCH_ONLY_COLOR, dash=(2, 3)),
-                    exc,
+                    _EXCITATION,
                 ),
             ),
             h,
@@ -216,10 +226,17 @@ def _chart_specs() -> dict[str, tuple[str, PlotSpec, int]]:
                     Curve("bounce |Z/Z0| [m/m]", BOUNCE_ONLY_COLOR),
                     Curve("pitch |Θ/Z0| [rad/m]", PITCH_ONLY_COLOR),
                 ),
-                markers=(exc,),
+                markers=(_EXCITATION,),
             ),
             h,
         ),
+    }
+
+
+def _ride_specs() -> dict[str, tuple[str, PlotSpec, int]]:
+    """The Road & comfort tab: the seat's third-octave bands against the comfort limits."""
+    h = PLOT_HEIGHT_PX
+    return {
         "ride": (
             "Road & comfort",
             PlotSpec(
@@ -242,6 +259,13 @@ def _chart_specs() -> dict[str, tuple[str, PlotSpec, int]]:
             ),
             h,
         ),
+    }
+
+
+def _study_specs() -> dict[str, tuple[str, PlotSpec, int]]:
+    """The Study tab: the lecture's family of curves of one parameter."""
+    h = PLOT_HEIGHT_PX
+    return {
         "study": (
             "Study",
             PlotSpec(
@@ -251,10 +275,17 @@ def _chart_specs() -> dict[str, tuple[str, PlotSpec, int]]:
                     Curve(f"{k:g}×", FAMILY_COLORS[i], width=3.0 if k == 1.0 else 1.6)
                     for i, k in enumerate(STUDY_FACTORS)
                 ),
-                markers=(exc,),
+                markers=(_EXCITATION,),
             ),
             h + 40,
         ),
+    }
+
+
+def _full_car_specs() -> dict[str, tuple[str, PlotSpec, int]]:
+    """The Full car tab: the in-phase and anti-phase responses of the full car."""
+    h = PLOT_HEIGHT_PX
+    return {
         "full_seat": (
             "Full car",
             PlotSpec(
@@ -264,7 +295,7 @@ def _chart_specs() -> dict[str, tuple[str, PlotSpec, int]]:
                     Curve("in-phase roads: bounce and pitch", BOUNCE_ONLY_COLOR),
                     Curve("anti-phase roads: roll", PITCH_ONLY_COLOR),
                 ),
-                markers=(exc,),
+                markers=(_EXCITATION,),
             ),
             h - 40,
         ),
@@ -279,10 +310,17 @@ def _chart_specs() -> dict[str, tuple[str, PlotSpec, int]]:
                     Curve("rear, in-phase", REAR_COLOR),
                     Curve("rear, anti-phase", REAR_COLOR, dash=(5, 3)),
                 ),
-                markers=(exc,),
+                markers=(_EXCITATION,),
             ),
             h - 40,
         ),
+    }
+
+
+def _time_specs() -> dict[str, tuple[str, PlotSpec, int]]:
+    """The Time tab: the simulation the animation plays."""
+    h = PLOT_HEIGHT_PX
+    return {
         "time": (
             "Time",
             PlotSpec(
@@ -304,11 +342,50 @@ def _chart_specs() -> dict[str, tuple[str, PlotSpec, int]]:
     }
 
 
-def make_gui(
-    client: viser.ClientHandle, setup: su.Setup, render_mode: RenderMode, motion_scale: float
-) -> Gui:
-    """Build one tab's GUI for ``setup`` and return its handles."""
-    gui = client.gui
+def _chart_specs() -> dict[str, tuple[str, PlotSpec, int]]:
+    """Every chart: its tab, its spec and its height [px], in the order of the tabs."""
+    return {
+        **_transmissibility_specs(),
+        **_wheelbase_specs(),
+        **_ride_specs(),
+        **_study_specs(),
+        **_full_car_specs(),
+        **_time_specs(),
+    }
+
+
+@dataclass
+class _Widgets:
+    """One tab's GUI as the panel builders fill it: the sliders and dropdowns by the path of the
+    setup field each drives, showing ``setup``."""
+
+    gui: Any
+    setup: su.Setup
+    sliders: dict[str, Any] = field(default_factory=dict)
+    choices: dict[str, Any] = field(default_factory=dict)
+
+    def slider(self, path: str) -> None:
+        """Add the slider of the setup field at ``path``."""
+        spec = sl.SLIDER_BY_PATH[path]
+        value = spec.to_display(su.get_value(self.setup, path))
+        self.sliders[path] = self.gui.add_slider(
+            spec.gui_label, spec.minimum, spec.maximum, spec.step, value, hint=spec.hint
+        )
+
+    def choice(self, path: str, label: str, hint: str | None = None) -> None:
+        """Add the dropdown of the setup choice at ``path``."""
+        labels = CHOICE_LABELS[path]
+        allowed = su.CHOICES[path]
+        self.choices[path] = self.gui.add_dropdown(
+            label,
+            [labels[k] for k in allowed],
+            initial_value=labels[su.get_value(self.setup, path)],
+            hint=hint,
+        )
+
+
+def _configure_page(gui: Any) -> None:
+    """The theme, the title and the control panel docked on the left."""
     gui.configure_theme(
         control_width="large",
         show_logo=False,
@@ -320,241 +397,278 @@ def make_gui(
     main.dock_left()
     main.set_width(LEFT_WIDTH_PX)
 
-    sliders: dict[str, Any] = {}
-    choices: dict[str, Any] = {}
 
-    def slider(path: str) -> None:
-        spec = sl.SLIDER_BY_PATH[path]
-        value = spec.to_display(su.get_value(setup, path))
-        sliders[path] = gui.add_slider(
-            spec.gui_label, spec.minimum, spec.maximum, spec.step, value, hint=spec.hint
+def _vehicle_tab(w: _Widgets) -> dict[str, Any]:
+    """The Vehicle tab: the preset, the model, the body, the full car's extras, both axles."""
+    gui = w.gui
+    preset_dropdown = gui.add_dropdown(
+        "Preset",
+        ["(loading presets…)"],
+        initial_value="(loading presets…)",
+        hint="Fills every slider with a named vehicle from GET /api/v1/presets.",
+    )
+    preset_html = gui.add_html("")
+    w.choice(
+        "model",
+        "Model",
+        "Half car: the side view (bounce and pitch). Full car: 7 dof with roll, its wheels "
+        "each half an axle of the half car, plus the tracks, roll inertia and anti-roll bars.",
+    )
+    with gui.add_folder("Body"):
+        for name in (
+            "sprung_mass_kg",
+            "pitch_radius_of_gyration_m",
+            "front_axle_to_cg_m",
+            "rear_axle_to_cg_m",
+        ):
+            w.slider(f"vehicle.{name}")
+        w.slider("roll_frequency_hz")
+        full_note_html = gui.add_html(
+            _note("Full car: the roll frequency of Olley's rule 4 is the computed one (readouts).")
         )
+    full_folder = gui.add_folder("Full car (roll)")
+    with full_folder:
+        for path in sl.FULL_CAR_SLIDERS:
+            w.slider(path)
+    for axle in ("front", "rear"):
+        with gui.add_folder(f"{axle.capitalize()} axle (both wheels)"):
+            for name in (
+                "spring_rate_n_per_m",
+                "damping_n_s_per_m",
+                "unsprung_mass_kg",
+                "tire_rate_n_per_m",
+            ):
+                w.slider(f"vehicle.{axle}.{name}")
+    return {
+        "preset_dropdown": preset_dropdown,
+        "preset_html": preset_html,
+        "full_note_html": full_note_html,
+        "full_folder": full_folder,
+    }
 
-    def choice(path: str, label: str, hint: str | None = None) -> None:
-        labels = CHOICE_LABELS[path]
-        allowed = su.CHOICES[path]
-        choices[path] = gui.add_dropdown(
-            label,
-            [labels[k] for k in allowed],
-            initial_value=labels[su.get_value(setup, path)],
-            hint=hint,
+
+def _road_tab(w: _Widgets) -> dict[str, Any]:
+    """The Road tab: the road, its tracks, the speed, each road's sliders and the road PSD."""
+    gui = w.gui
+    w.choice("road_kind", "Road")
+    w.choice(
+        "full.tracks",
+        "Road under",
+        "Full car: the road under both tracks, or the left or right wheels only (the "
+        "other track flat): a one-sided bump rolls the body.",
+    )
+    w.slider("speed_m_s")
+    speed_html = gui.add_html("")
+    for paths in sl.ROAD_SLIDERS.values():
+        for path in paths:
+            w.slider(path)
+    gui.add_html(
+        _note(
+            "The car drives over the road again and again. Bumps, potholes and steps "
+            f"start {su.BUMP_START_M:g} m ahead of the front wheel."
         )
+    )
+    with gui.add_folder("Road roughness (PSD)"):
+        w.choice(
+            "psd_kind",
+            "Road PSD",
+            "The road of the random response (Road & comfort plots) and of the random "
+            "road of the animation.",
+        )
+        w.choice(
+            "iso8608.road_class",
+            "ISO 8608 class",
+            "Gd(n0 = 0.1 cycle/m) = 16·4^k × 10⁻⁶ m³ for A..H (k = 0..7), w = 2.",
+        )
+        class_html = gui.add_html("")
+        w.choice(
+            "full.coherence",
+            "Left / right",
+            "Full car: how its two random tracks relate (its random response): the same "
+            "road, unrelated roads of the same PSD, or the two tracks of an isotropic "
+            "surface (Dodds & Robson 1973: ISO 8608 classes only).",
+        )
+        w.slider("power_law.g_m3")
+        w.slider("power_law.p1")
+        random_button = gui.add_button("Drive on this random road", icon=viser.Icon.ROAD)
+    return {
+        "speed_html": speed_html,
+        "class_html": class_html,
+        "random_button": random_button,
+    }
 
+
+def _tires_tab(w: _Widgets) -> None:
+    """The Tires tab: one wheel's imbalance and radial force variation."""
+    gui = w.gui
+    gui.add_html(
+        _note(
+            "One wheel's non-uniformities: imbalance and radial force variation. The table "
+            "is in the plots panel, Road &amp; comfort tab.",
+            "#4b5563",
+        )
+    )
+    w.slider("tire.rolling_radius_m")
+    w.slider("tire.imbalance_kg_m")
+    w.choice("tire_force_source", "First harmonic")
+    w.slider("tire.radial_runout_m")
+    w.slider("tire.tire_rate_n_per_m")
+    w.slider("tire_first_harmonic_force_n")
+
+
+def _view_tab(gui: Any, render_mode: RenderMode, motion_scale: float) -> dict[str, Any]:
+    """The View tab: playback, the drawing-only motion scale, rendering and the share link."""
+    playback_dropdown = gui.add_dropdown(
+        "Playback speed",
+        list(PLAYBACK_SPEEDS),
+        initial_value=next(iter(PLAYBACK_SPEEDS)),
+        hint="Slow motion: the animation plays the simulation slower than real time.",
+    )
+    pause_checkbox = gui.add_checkbox("Pause", False)
+    motion_slider = gui.add_slider(
+        "Motion scale (drawing only) [×]",
+        share_link.MOTION_SCALE_RANGE[0],
+        share_link.MOTION_SCALE_RANGE[1],
+        0.5,
+        motion_scale,
+        hint="Magnifies every vertical motion in the 3D view only; every number and "
+        "curve stays true. 1× draws the true motion.",
+    )
+    light_checkbox = gui.add_checkbox(
+        "Light rendering",
+        render_mode == "light",
+        hint="No environment lighting and no shadows: much faster on computers "
+        "without a graphics card.",
+    )
+    gui.add_divider()
+    share_button = gui.add_button("Share this setup", icon=viser.Icon.LINK)
+    share_text = gui.add_text("Link", "", hint="Opens this exact setup.")
+    gui.add_html(
+        _note(
+            "The link encodes every slider in its query string; opening it on the same "
+            "dashboard restores the setup in a new tab."
+        )
+    )
+    return {
+        "playback_dropdown": playback_dropdown,
+        "pause_checkbox": pause_checkbox,
+        "motion_slider": motion_slider,
+        "light_checkbox": light_checkbox,
+        "share_button": share_button,
+        "share_text": share_text,
+    }
+
+
+def _readouts_panel(gui: Any) -> Any:
+    """The floating Readouts panel; returns its HTML."""
+    readouts = gui.add_panel()
+    with readouts.add_tab("Readouts", viser.Icon.GAUGE):
+        readouts_html = gui.add_html(ro.waiting_html())
+    readouts.float(x=10, y=10, width=READOUTS_WIDTH_PX)
+    return readouts_html
+
+
+PLOT_TAB_ICONS: Final[dict[str, str]] = {
+    "Comfort": viser.Icon.ARMCHAIR,
+    "Road holding": viser.Icon.STEERING_WHEEL,
+    "Wheelbase": viser.Icon.ARROWS_HORIZONTAL,
+    "Road & comfort": viser.Icon.ARMCHAIR_2,
+    "Study": viser.Icon.CHART_LINE,
+    "Full car": viser.Icon.CAR_CRASH,
+    "Time": viser.Icon.WAVE_SINE,
+    "Explore": viser.Icon.CHART_DOTS,
+}
+"""The plot panel's tabs, in order, with their icons."""
+
+
+def _study_pickers(w: _Widgets) -> Any:
+    """Above the Study tab's chart: the parameter to vary and the curve; returns the curve's."""
+    w.choice(
+        "study_parameter",
+        "Vary",
+        "The lecture's parameter study on the front axle: ½×, ¾×, 1×, 1.5×, 2×.",
+    )
+    return w.gui.add_dropdown("Curve", list(CURVE_KINDS), initial_value=next(iter(CURVE_KINDS)))
+
+
+def _below_charts(gui: Any, tab: str) -> dict[str, Any]:
+    """The widgets under a plot tab's charts, by their field of :class:`Gui`."""
+    if tab == "Road & comfort":
+        out = {
+            "ride_note_html": gui.add_html(ro.ride_note_html([], [])),
+            "comfort_html": gui.add_html(ro.waiting_html()),
+        }
+        with gui.add_folder("Tire critical speeds", expand_by_default=True):
+            out["tire_html"] = gui.add_html(ro.waiting_html())
+        return out
+    if tab == "Study":
+        return {"study_html": gui.add_html(STUDY_HINT_HTML)}
+    if tab == "Time":
+        return {"time_html": gui.add_html("")}
+    if tab == "Full car":
+        return {"full_random_html": gui.add_html(FULL_CAR_HINT_HTML)}
+    return {}
+
+
+def _plot_tabs(w: _Widgets, plots: Any) -> tuple[dict[str, Chart], dict[str, Any]]:
+    """The plot panel's tabs: their charts by key, and the other widgets by their field of
+    :class:`Gui` (the Explore tab's as ``explore``)."""
+    specs = _chart_specs()
+    charts: dict[str, Chart] = {}
+    widgets: dict[str, Any] = {}
+    for tab, icon in PLOT_TAB_ICONS.items():
+        with plots.add_tab(tab, icon) as tab_handle:
+            if tab == "Explore":
+                widgets["explore"] = explore_panel.make_explore_gui(
+                    w.gui, tab_handle, w.setup, CLASS_LABELS
+                )
+                continue
+            if tab == "Study":
+                widgets["study_curve_dropdown"] = _study_pickers(w)
+            for key, (chart_tab, spec, height) in specs.items():
+                if chart_tab == tab:
+                    charts[key] = Chart(w.gui, spec, height=height)
+            widgets.update(_below_charts(w.gui, tab))
+    return charts, widgets
+
+
+def make_gui(
+    client: viser.ClientHandle, setup: su.Setup, render_mode: RenderMode, motion_scale: float
+) -> Gui:
+    """Build one tab's GUI for ``setup`` and return its handles."""
+    gui = client.gui
+    _configure_page(gui)
+    w = _Widgets(gui, setup)
     status_html = gui.add_html(ro.status_html("connecting", "Connecting to the API…"))
     gui.add_html(ro.PAGE_STYLE_HTML)
     tabs = gui.add_tab_group()
     with tabs.add_tab("Vehicle", viser.Icon.CAR):
-        preset_dropdown = gui.add_dropdown(
-            "Preset",
-            ["(loading presets…)"],
-            initial_value="(loading presets…)",
-            hint="Fills every slider with a named vehicle from GET /api/v1/presets.",
-        )
-        preset_html = gui.add_html("")
-        choice(
-            "model",
-            "Model",
-            "Half car: the side view (bounce and pitch). Full car: 7 dof with roll, its wheels "
-            "each half an axle of the half car, plus the tracks, roll inertia and anti-roll bars.",
-        )
-        with gui.add_folder("Body"):
-            for name in (
-                "sprung_mass_kg",
-                "pitch_radius_of_gyration_m",
-                "front_axle_to_cg_m",
-                "rear_axle_to_cg_m",
-            ):
-                slider(f"vehicle.{name}")
-            slider("roll_frequency_hz")
-            full_note_html = gui.add_html(
-                _note(
-                    "Full car: the roll frequency of Olley's rule 4 is the computed one (readouts)."
-                )
-            )
-        full_folder = gui.add_folder("Full car (roll)")
-        with full_folder:
-            for path in sl.FULL_CAR_SLIDERS:
-                slider(path)
-        for axle in ("front", "rear"):
-            with gui.add_folder(f"{axle.capitalize()} axle (both wheels)"):
-                for name in (
-                    "spring_rate_n_per_m",
-                    "damping_n_s_per_m",
-                    "unsprung_mass_kg",
-                    "tire_rate_n_per_m",
-                ):
-                    slider(f"vehicle.{axle}.{name}")
+        vehicle = _vehicle_tab(w)
     with tabs.add_tab("Road", viser.Icon.ROAD):
-        choice("road_kind", "Road")
-        choice(
-            "full.tracks",
-            "Road under",
-            "Full car: the road under both tracks, or the left or right wheels only (the "
-            "other track flat): a one-sided bump rolls the body.",
-        )
-        slider("speed_m_s")
-        speed_html = gui.add_html("")
-        for paths in sl.ROAD_SLIDERS.values():
-            for path in paths:
-                slider(path)
-        gui.add_html(
-            _note(
-                "The car drives over the road again and again. Bumps, potholes and steps "
-                f"start {su.BUMP_START_M:g} m ahead of the front wheel."
-            )
-        )
-        with gui.add_folder("Road roughness (PSD)"):
-            choice(
-                "psd_kind",
-                "Road PSD",
-                "The road of the random response (Road & comfort plots) and of the random "
-                "road of the animation.",
-            )
-            choice(
-                "iso8608.road_class",
-                "ISO 8608 class",
-                "Gd(n0 = 0.1 cycle/m) = 16·4^k × 10⁻⁶ m³ for A..H (k = 0..7), w = 2.",
-            )
-            class_html = gui.add_html("")
-            choice(
-                "full.coherence",
-                "Left / right",
-                "Full car: how its two random tracks relate (its random response): the same "
-                "road, unrelated roads of the same PSD, or the two tracks of an isotropic "
-                "surface (Dodds & Robson 1973: ISO 8608 classes only).",
-            )
-            slider("power_law.g_m3")
-            slider("power_law.p1")
-            random_button = gui.add_button("Drive on this random road", icon=viser.Icon.ROAD)
+        road = _road_tab(w)
     with tabs.add_tab("Tires", viser.Icon.CIRCLE):
-        gui.add_html(
-            _note(
-                "One wheel's non-uniformities: imbalance and radial force variation. The table "
-                "is in the plots panel, Road &amp; comfort tab.",
-                "#4b5563",
-            )
-        )
-        slider("tire.rolling_radius_m")
-        slider("tire.imbalance_kg_m")
-        choice("tire_force_source", "First harmonic")
-        slider("tire.radial_runout_m")
-        slider("tire.tire_rate_n_per_m")
-        slider("tire_first_harmonic_force_n")
+        _tires_tab(w)
     with tabs.add_tab("View", viser.Icon.EYE):
-        playback_dropdown = gui.add_dropdown(
-            "Playback speed",
-            list(PLAYBACK_SPEEDS),
-            initial_value=next(iter(PLAYBACK_SPEEDS)),
-            hint="Slow motion: the animation plays the simulation slower than real time.",
-        )
-        pause_checkbox = gui.add_checkbox("Pause", False)
-        motion_slider = gui.add_slider(
-            "Motion scale (drawing only) [×]",
-            share_link.MOTION_SCALE_RANGE[0],
-            share_link.MOTION_SCALE_RANGE[1],
-            0.5,
-            motion_scale,
-            hint="Magnifies every vertical motion in the 3D view only; every number and "
-            "curve stays true. 1× draws the true motion.",
-        )
-        light_checkbox = gui.add_checkbox(
-            "Light rendering",
-            render_mode == "light",
-            hint="No environment lighting and no shadows: much faster on computers "
-            "without a graphics card.",
-        )
-        gui.add_divider()
-        share_button = gui.add_button("Share this setup", icon=viser.Icon.LINK)
-        share_text = gui.add_text("Link", "", hint="Opens this exact setup.")
-        gui.add_html(
-            _note(
-                "The link encodes every slider in its query string; opening it on the same "
-                "dashboard restores the setup in a new tab."
-            )
-        )
+        view = _view_tab(gui, render_mode, motion_scale)
     with tabs.add_tab("Lecture", viser.Icon.SCHOOL):
         lecture_gui = lecture_tab.make_lecture_gui(gui)
 
     plots = gui.add_panel()
     plots.dock_right()
     plots.set_width(RIGHT_WIDTH_PX)
-    readouts = gui.add_panel()
-    with readouts.add_tab("Readouts", viser.Icon.GAUGE):
-        readouts_html = gui.add_html(ro.waiting_html())
-    readouts.float(x=10, y=10, width=READOUTS_WIDTH_PX)
-
-    specs = _chart_specs()
-    charts: dict[str, Chart] = {}
-    icons = {
-        "Comfort": viser.Icon.ARMCHAIR,
-        "Road holding": viser.Icon.STEERING_WHEEL,
-        "Wheelbase": viser.Icon.ARROWS_HORIZONTAL,
-        "Road & comfort": viser.Icon.ARMCHAIR_2,
-        "Study": viser.Icon.CHART_LINE,
-        "Full car": viser.Icon.CAR_CRASH,
-        "Time": viser.Icon.WAVE_SINE,
-        "Explore": viser.Icon.CHART_DOTS,
-    }
-    extras: dict[str, Any] = {}
-    for tab, icon in icons.items():
-        with plots.add_tab(tab, icon) as tab_handle:
-            if tab == "Explore":
-                extras["explore"] = explore_panel.make_explore_gui(
-                    gui, tab_handle, setup, CLASS_LABELS
-                )
-                continue
-            if tab == "Study":
-                choice(
-                    "study_parameter",
-                    "Vary",
-                    "The lecture's parameter study on the front axle: ½×, ¾×, 1×, 1.5×, 2×.",
-                )
-                extras["study_curve"] = gui.add_dropdown(
-                    "Curve", list(CURVE_KINDS), initial_value=next(iter(CURVE_KINDS))
-                )
-            for key, (chart_tab, spec, height) in specs.items():
-                if chart_tab == tab:
-                    charts[key] = Chart(gui, spec, height=height)
-            if tab == "Road & comfort":
-                extras["ride_note"] = gui.add_html(ro.ride_note_html([], []))
-                extras["comfort"] = gui.add_html(ro.waiting_html())
-                with gui.add_folder("Tire critical speeds", expand_by_default=True):
-                    extras["tire"] = gui.add_html(ro.waiting_html())
-            elif tab == "Study":
-                extras["study"] = gui.add_html(STUDY_HINT_HTML)
-            elif tab == "Time":
-                extras["time"] = gui.add_html("")
-            elif tab == "Full car":
-                extras["full_random"] = gui.add_html(FULL_CAR_HINT_HTML)
-
+    readouts_html = _readouts_panel(gui)
+    charts, plot_widgets = _plot_tabs(w, plots)
     handles = Gui(
         status_html=status_html,
-        preset_dropdown=preset_dropdown,
-        preset_html=preset_html,
-        sliders=sliders,
-        choices=choices,
-        speed_html=speed_html,
-        class_html=class_html,
-        random_button=random_button,
-        playback_dropdown=playback_dropdown,
-        pause_checkbox=pause_checkbox,
-        motion_slider=motion_slider,
-        light_checkbox=light_checkbox,
-        share_button=share_button,
-        share_text=share_text,
+        sliders=w.sliders,
+        choices=w.choices,
         readouts_html=readouts_html,
         charts=charts,
-        ride_note_html=extras["ride_note"],
-        comfort_html=extras["comfort"],
-        tire_html=extras["tire"],
-        study_curve_dropdown=extras["study_curve"],
-        study_html=extras["study"],
-        time_html=extras["time"],
-        explore=extras["explore"],
-        full_folder=full_folder,
-        full_note_html=full_note_html,
-        full_random_html=extras["full_random"],
         lecture=lecture_gui,
+        **vehicle,
+        **road,
+        **view,
+        **plot_widgets,
     )
     show_road_widgets(handles, setup)
     return handles

@@ -418,40 +418,24 @@ def fmt_probability(p: float) -> str:
     return "≈ 0"
 
 
-def comfort_html(
-    rr: HalfCarRandomResponse,
-    road_label: str,
-    speed_m_s: float,
-    ride_limit: RideLimitingSpeedOut | None,
-) -> str:
-    """The comfort verdict and the road-holding figures of a half-car random response.
-
-    ``ride_limit``: the API's ride-limiting speed, or None while it is still being computed (it
-    is the slower request). Where it lies below or above the searched range is said in words.
-    """
-    colour = COMFORT_COLOURS.get(rr.comfort, "#374151")
-    words = (
-        f'<span id="olley-comfort-words" style="display:inline-block;background:{colour};'
-        'color:white;border-radius:4px;padding:1px 7px;font-weight:700;font-size:12px">'
-        f"{html.escape(rr.comfort)}</span>"
-    )
-    power = rr.absorbed_power_w
-    over = power > ABSORBED_POWER_TOLERANCE_W
-    power_words = (
-        '<b style="color:#b91c1c">above</b>' if over else '<b style="color:#15803d">below</b>'
-    )
+def _ride_limit_html(ride_limit: RideLimitingSpeedOut | None) -> str:
+    """The ride-limiting speed and the API's words for it ("computing…" while it is None)."""
     if ride_limit is None:
-        limit = '<span style="color:#6b7280">computing…</span>'
-    else:
-        limit = ""
-        if ride_limit.speed_m_s is not None:
-            speed = fmt_speed(ride_limit.speed_m_s)
-            limit = f'<b id="olley-ride-limit">{html.escape(speed)}</b> '
-        words_colour = "#b91c1c" if ride_limit.case == "below" else "#4b5563"
-        limit += (
-            f'<div id="olley-ride-limit-words" style="color:{words_colour};font-size:11.5px">'
-            f"{html.escape(ride_limit.message)}</div>"
-        )
+        return '<span style="color:#6b7280">computing…</span>'
+    limit = ""
+    if ride_limit.speed_m_s is not None:
+        speed = fmt_speed(ride_limit.speed_m_s)
+        limit = f'<b id="olley-ride-limit">{html.escape(speed)}</b> '
+    words_colour = "#b91c1c" if ride_limit.case == "below" else "#4b5563"
+    limit += (
+        f'<div id="olley-ride-limit-words" style="color:{words_colour};font-size:11.5px">'
+        f"{html.escape(ride_limit.message)}</div>"
+    )
+    return limit
+
+
+def _road_holding_rows(rr: HalfCarRandomResponse) -> str:
+    """The road-holding table's rows: travel, dynamic load and lift-off of each axle."""
     td = 'style="text-align:right;padding:1px 6px"'
     th = 'style="text-align:right;padding:1px 6px;color:#374151;font-weight:600"'
 
@@ -462,7 +446,7 @@ def comfort_html(
         )
 
     f, r = rr.front, rr.rear
-    holding = "".join(
+    return "".join(
         [
             f"<tr><td></td><th {th}>Front axle</th><th {th}>Rear axle</th></tr>",
             row(
@@ -489,6 +473,32 @@ def comfort_html(
             ),
         ]
     )
+
+
+def comfort_html(
+    rr: HalfCarRandomResponse,
+    road_label: str,
+    speed_m_s: float,
+    ride_limit: RideLimitingSpeedOut | None,
+) -> str:
+    """The comfort verdict and the road-holding figures of a half-car random response.
+
+    ``ride_limit``: the API's ride-limiting speed, or None while it is still being computed (it
+    is the slower request). Where it lies below or above the searched range is said in words.
+    """
+    colour = COMFORT_COLOURS.get(rr.comfort, "#374151")
+    words = (
+        f'<span id="olley-comfort-words" style="display:inline-block;background:{colour};'
+        'color:white;border-radius:4px;padding:1px 7px;font-weight:700;font-size:12px">'
+        f"{html.escape(rr.comfort)}</span>"
+    )
+    power = rr.absorbed_power_w
+    over = power > ABSORBED_POWER_TOLERANCE_W
+    power_words = (
+        '<b style="color:#b91c1c">above</b>' if over else '<b style="color:#15803d">below</b>'
+    )
+    limit = _ride_limit_html(ride_limit)
+    holding = _road_holding_rows(rr)
     return (
         f'<div style="{FONT}font-size:12.5px;color:#111827;padding:2px">'
         f'<div style="color:#4b5563;margin-bottom:3px">{html.escape(road_label)} at '

@@ -191,43 +191,38 @@ def _range_label(i: int, path: str) -> str:
     return f"Range {i} [{unit(path)}]"
 
 
-def make_explore_gui(
-    gui: Any, tab: Any, setup: su.Setup, class_labels: Mapping[str, str]
-) -> ExploreGui:
-    """Build the Explore tab's widgets in ``tab`` (the caller has entered it)."""
-    inputs = default_inputs(setup)
-    gui.add_html(INTRO_HTML)
-    parameters, ranges, counts = [], [], []
+def _axis_widgets(gui: Any, i: int, axis: Axis) -> tuple[Any, Any, Any]:
+    """Parameter ``i``'s picker, range and number of values."""
+    spec = sl.SLIDER_BY_PATH[axis.path]
+    parameter = gui.add_dropdown(
+        f"Parameter {i}",
+        list(PARAMETER_LABELS),
+        initial_value=parameter_label(axis.path),
+        hint="A slider of the car to sweep; its lines of constant value are "
+        + ("blue." if i == 1 else "orange."),
+    )
+    value_range = gui.add_vector2(
+        _range_label(i, axis.path),
+        (axis.low, axis.high),
+        step=spec.step,
+        hint="From and to, in the slider's unit.",
+    )
+    count = gui.add_slider(
+        f"Values {i}",
+        MIN_VALUES,
+        MAX_VALUES,
+        1,
+        axis.count,
+        hint="How many values, evenly spaced over the range.",
+    )
+    return parameter, value_range, count
+
+
+def _sweep_folder(gui: Any, inputs: SweepInputs, class_labels: Mapping[str, str]) -> dict[str, Any]:
+    """The Sweep folder: both parameters, the road, the speed, the travel limit and the Run
+    button with its progress bar, by their field of :class:`ExploreGui`."""
     with gui.add_folder("Sweep", expand_by_default=True):
-        for i, axis in enumerate(inputs.axes, start=1):
-            spec = sl.SLIDER_BY_PATH[axis.path]
-            parameters.append(
-                gui.add_dropdown(
-                    f"Parameter {i}",
-                    list(PARAMETER_LABELS),
-                    initial_value=parameter_label(axis.path),
-                    hint="A slider of the car to sweep; its lines of constant value are "
-                    + ("blue." if i == 1 else "orange."),
-                )
-            )
-            ranges.append(
-                gui.add_vector2(
-                    _range_label(i, axis.path),
-                    (axis.low, axis.high),
-                    step=spec.step,
-                    hint="From and to, in the slider's unit.",
-                )
-            )
-            counts.append(
-                gui.add_slider(
-                    f"Values {i}",
-                    MIN_VALUES,
-                    MAX_VALUES,
-                    1,
-                    axis.count,
-                    hint="How many values, evenly spaced over the range.",
-                )
-            )
+        first, second = (_axis_widgets(gui, i, a) for i, a in enumerate(inputs.axes, start=1))
         road = gui.add_dropdown(
             "Sweep road",
             [class_labels[c] for c in ROAD_CLASSES],
@@ -254,6 +249,21 @@ def make_explore_gui(
         )
         run_button = gui.add_button("Run sweep", icon=viser.Icon.PLAYER_PLAY)
         progress = gui.add_progress_bar(0.0, visible=False, animated=True)
+    return {
+        "parameters": (first[0], second[0]),
+        "ranges": (first[1], second[1]),
+        "counts": (first[2], second[2]),
+        "road": road,
+        "speed": speed,
+        "travel": travel,
+        "run_button": run_button,
+        "progress": progress,
+    }
+
+
+def _result_widgets(gui: Any) -> dict[str, Any]:
+    """Under the Sweep folder: the status line, the chart, its legend, the Pareto-design picker,
+    the Apply buttons and the designs in words, by their field of :class:`ExploreGui`."""
     status = gui.add_html(status_html("idle", "Pick two parameters and run the sweep."))
     chart = gui.add_uplot(
         data=(np.array([0.0, 1.0]), np.full(2, np.nan)),
@@ -276,25 +286,25 @@ def make_explore_gui(
         hint="The continuous optimum of a_w over the ranges, within the travel limit.",
     )
     design = gui.add_html("")
-    return ExploreGui(
-        tab=tab,
-        parameters=(parameters[0], parameters[1]),
-        ranges=(ranges[0], ranges[1]),
-        counts=(counts[0], counts[1]),
-        road=road,
-        speed=speed,
-        travel=travel,
-        run_button=run_button,
-        progress=progress,
-        status_html=status,
-        chart=chart,
-        legend_html=legend,
-        front_dropdown=front_dropdown,
-        apply_button=apply_button,
-        optimum_button=optimum_button,
-        design_html=design,
-        class_labels=dict(class_labels),
-    )
+    return {
+        "status_html": status,
+        "chart": chart,
+        "legend_html": legend,
+        "front_dropdown": front_dropdown,
+        "apply_button": apply_button,
+        "optimum_button": optimum_button,
+        "design_html": design,
+    }
+
+
+def make_explore_gui(
+    gui: Any, tab: Any, setup: su.Setup, class_labels: Mapping[str, str]
+) -> ExploreGui:
+    """Build the Explore tab's widgets in ``tab`` (the caller has entered it)."""
+    inputs = default_inputs(setup)
+    gui.add_html(INTRO_HTML)
+    sweep = _sweep_folder(gui, inputs, class_labels)
+    return ExploreGui(tab=tab, **sweep, **_result_widgets(gui), class_labels=dict(class_labels))
 
 
 def read_inputs(w: ExploreGui) -> SweepInputs:

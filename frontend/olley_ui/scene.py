@@ -62,6 +62,48 @@ def _coil_positions(bases_m: geo.FloatArray) -> NDArray[np.float32]:
     return positions
 
 
+def _near_side_y_m(d: geo.CarDrawing) -> float:
+    """y of the markers on the body's near side [m]: just outside its face."""
+    return -0.5 * d.body_width_m - 0.012
+
+
+def _road_surface(
+    d: geo.FloatArray, z: geo.FloatArray, motion_scale: float, tracks: str
+) -> tuple[NDArray[np.float32], NDArray[np.uint32]]:
+    """The road ribbon's mesh: one ribbon under both tracks, or two halves split under the car's
+    centre line (y = 0) with the profile under the left (far, y > 0) or the right (near) half
+    only, the other half flat."""
+    if tracks == "both":
+        return geo.road_ribbon(d, z, motion_scale=motion_scale)
+    flat = np.zeros_like(z)
+    z_left = flat if tracks == "right" else z
+    z_right = flat if tracks == "left" else z
+    y0 = geo.ROAD_CENTRE_Y_M - 0.5 * geo.ROAD_WIDTH_M
+    y1 = geo.ROAD_CENTRE_Y_M + 0.5 * geo.ROAD_WIDTH_M
+    near_v, near_f = geo.road_ribbon(
+        d, z_right, width_m=-y0, centre_y_m=0.5 * y0, motion_scale=motion_scale
+    )
+    far_v, far_f = geo.road_ribbon(
+        d, z_left, width_m=y1, centre_y_m=0.5 * y1, motion_scale=motion_scale
+    )
+    return np.concatenate([near_v, far_v]), np.concatenate([near_f, far_f + np.uint32(len(near_v))])
+
+
+def _road_side_face(
+    d: geo.FloatArray, z: geo.FloatArray, motion_scale: float
+) -> tuple[NDArray[np.float32], NDArray[np.uint32]]:
+    """The road's near side face: from the profile ``z`` down to a flat bottom."""
+    n = len(d)
+    y_near = geo.ROAD_CENTRE_Y_M - 0.5 * geo.ROAD_WIDTH_M
+    side_v = np.empty((2 * n, 3), dtype=np.float32)
+    side_v[0::2, 0] = d
+    side_v[1::2, 0] = d
+    side_v[:, 1] = y_near
+    side_v[0::2, 2] = -ROAD_SKIRT_DEPTH_M
+    side_v[1::2, 2] = motion_scale * z
+    return side_v, geo.strip_faces(n)
+
+
 class CarScene:
     """Scene nodes of the car and the road for one client, and their per-frame update."""
 
@@ -137,93 +179,106 @@ class CarScene:
         """(Re)create the car's nodes for new dimensions (l_f, l_r, static tire deflections)."""
         with self._lock:
             self._drawing = drawing
-            s = self._scene
-            d = drawing
-            n = self._nodes
-            n["car"] = s.add_frame("/car", show_axes=False)
-            n["body"] = s.add_frame("/car/body", show_axes=False)
-            s.add_box(
-                "/car/body/shell",
-                color=BODY_COLOR,
-                dimensions=(d.body_length_m, d.body_width_m, d.body_height_m),
-                position=(d.body_centre_x_m, 0.0, 0.0),
-            )
-            cabin_front = d.front_axle_x_m - 0.25
-            cabin_rear = d.rear_axle_x_m + 0.1
-            s.add_box(
-                "/car/body/cabin",
-                color=CABIN_COLOR,
-                dimensions=(cabin_front - cabin_rear, 0.9 * d.body_width_m, 0.36),
-                position=(0.5 * (cabin_front + cabin_rear), 0.0, 0.5 * d.body_height_m + 0.18),
-            )
-            front_x = d.body_centre_x_m + 0.5 * d.body_length_m
-            s.add_box(
-                "/car/body/headlight",
-                color=(253, 224, 71),
-                dimensions=(0.04, 0.3, 0.12),
-                position=(front_x + 0.01, -0.5 * d.body_width_m + 0.25, 0.08),
-                cast_shadow=False,
-            )
-            rear_x = d.body_centre_x_m - 0.5 * d.body_length_m
-            s.add_box(
-                "/car/body/taillight",
-                color=(220, 38, 38),
-                dimensions=(0.04, 0.3, 0.1),
-                position=(rear_x - 0.01, -0.5 * d.body_width_m + 0.25, 0.1),
-                cast_shadow=False,
-            )
-            near = -0.5 * d.body_width_m - 0.012
-            s.add_icosphere(
-                "/car/body/cg",
-                radius=0.05,
-                color=CG_COLOR,
-                position=(0.0, near, 0.0),
-                cast_shadow=False,
-            )
-            n["cg_label"] = s.add_label(
-                "/car/body/cg/label",
-                "CG",
-                position=(0.0, -0.02, -0.07),
-                anchor="top-center",
-                font_screen_scale=0.85,
-            )
-            for i, color in ((0, BOUNCE_CENTRE_COLOR), (1, PITCH_CENTRE_COLOR)):
-                n[f"centre{i}"] = s.add_frame(
-                    f"/car/body/centre{i}",
-                    show_axes=False,
-                    position=(0.0, near, 0.0),
-                    visible=False,
-                )
-                s.add_icosphere(
-                    f"/car/body/centre{i}/dot",
-                    radius=0.075,
-                    color=color,
-                    subdivisions=2,
-                    cast_shadow=False,
-                )
-                s.add_cylinder(
-                    f"/car/body/centre{i}/pin",
-                    radius=0.012,
-                    height=d.body_height_m + 0.5,
-                    color=color,
-                    cast_shadow=False,
-                    position=(0.0, -0.01, 0.0),
-                )
-                n[f"centre{i}_label"] = s.add_label(
-                    f"/car/body/centre{i}/label",
-                    "",
-                    position=(0.0, 0.0, 0.5 * d.body_height_m + 0.28),
-                    anchor="bottom-center",
-                    font_screen_scale=0.85,
-                )
+            self._build_body()
+            self._build_centre_markers()
             for axle in ("front", "rear"):
                 self._build_axle(axle)
             for name in FAR_WHEELS:
                 self._build_wheel(name, visible=self._full_car)
             self.apply(
                 geo.car_transforms(
-                    d, geo.CarSample(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, False, False)
+                    drawing, geo.CarSample(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, False, False)
                 )
+            )
+
+    def _build_body(self) -> None:
+        """The car's frame, the body (shell, cabin, lights) and its CG marker with its label."""
+        s = self._scene
+        d = self._drawing
+        n = self._nodes
+        n["car"] = s.add_frame("/car", show_axes=False)
+        n["body"] = s.add_frame("/car/body", show_axes=False)
+        s.add_box(
+            "/car/body/shell",
+            color=BODY_COLOR,
+            dimensions=(d.body_length_m, d.body_width_m, d.body_height_m),
+            position=(d.body_centre_x_m, 0.0, 0.0),
+        )
+        cabin_front = d.front_axle_x_m - 0.25
+        cabin_rear = d.rear_axle_x_m + 0.1
+        s.add_box(
+            "/car/body/cabin",
+            color=CABIN_COLOR,
+            dimensions=(cabin_front - cabin_rear, 0.9 * d.body_width_m, 0.36),
+            position=(0.5 * (cabin_front + cabin_rear), 0.0, 0.5 * d.body_height_m + 0.18),
+        )
+        front_x = d.body_centre_x_m + 0.5 * d.body_length_m
+        s.add_box(
+            "/car/body/headlight",
+            color=(253, 224, 71),
+            dimensions=(0.04, 0.3, 0.12),
+            position=(front_x + 0.01, -0.5 * d.body_width_m + 0.25, 0.08),
+            cast_shadow=False,
+        )
+        rear_x = d.body_centre_x_m - 0.5 * d.body_length_m
+        s.add_box(
+            "/car/body/taillight",
+            color=(220, 38, 38),
+            dimensions=(0.04, 0.3, 0.1),
+            position=(rear_x - 0.01, -0.5 * d.body_width_m + 0.25, 0.1),
+            cast_shadow=False,
+        )
+        near = _near_side_y_m(d)
+        s.add_icosphere(
+            "/car/body/cg",
+            radius=0.05,
+            color=CG_COLOR,
+            position=(0.0, near, 0.0),
+            cast_shadow=False,
+        )
+        n["cg_label"] = s.add_label(
+            "/car/body/cg/label",
+            "CG",
+            position=(0.0, -0.02, -0.07),
+            anchor="top-center",
+            font_screen_scale=0.85,
+        )
+
+    def _build_centre_markers(self) -> None:
+        """The bounce and pitch oscillation centres (a dot, a pin and a label each), hidden until
+        :meth:`set_centres` places them."""
+        s = self._scene
+        d = self._drawing
+        n = self._nodes
+        near = _near_side_y_m(d)
+        for i, color in ((0, BOUNCE_CENTRE_COLOR), (1, PITCH_CENTRE_COLOR)):
+            n[f"centre{i}"] = s.add_frame(
+                f"/car/body/centre{i}",
+                show_axes=False,
+                position=(0.0, near, 0.0),
+                visible=False,
+            )
+            s.add_icosphere(
+                f"/car/body/centre{i}/dot",
+                radius=0.075,
+                color=color,
+                subdivisions=2,
+                cast_shadow=False,
+            )
+            s.add_cylinder(
+                f"/car/body/centre{i}/pin",
+                radius=0.012,
+                height=d.body_height_m + 0.5,
+                color=color,
+                cast_shadow=False,
+                position=(0.0, -0.01, 0.0),
+            )
+            n[f"centre{i}_label"] = s.add_label(
+                f"/car/body/centre{i}/label",
+                "",
+                position=(0.0, 0.0, 0.5 * d.body_height_m + 0.28),
+                anchor="bottom-center",
+                font_screen_scale=0.85,
             )
 
     def _build_wheel(self, name: str, visible: bool = True) -> None:
@@ -331,34 +386,10 @@ class CarScene:
         if key == self._road_mesh_key:
             return
         self._road_mesh_key = key
-        flat = np.zeros_like(z)
-        z_left = flat if tracks == "right" else z
-        z_right = flat if tracks == "left" else z
-        if tracks == "both":
-            vertices, faces = geo.road_ribbon(d, z, motion_scale=motion_scale)
-        else:  # two halves, split under the car's centre line (y = 0)
-            y0 = geo.ROAD_CENTRE_Y_M - 0.5 * geo.ROAD_WIDTH_M
-            y1 = geo.ROAD_CENTRE_Y_M + 0.5 * geo.ROAD_WIDTH_M
-            near_v, near_f = geo.road_ribbon(
-                d, z_right, width_m=-y0, centre_y_m=0.5 * y0, motion_scale=motion_scale
-            )
-            far_v, far_f = geo.road_ribbon(
-                d, z_left, width_m=y1, centre_y_m=0.5 * y1, motion_scale=motion_scale
-            )
-            vertices = np.concatenate([near_v, far_v])
-            faces = np.concatenate([near_f, far_f + np.uint32(len(near_v))])
-        z = z_right  # the near side face and the marks follow the near half
-        # The near side face: from the profile down to a flat bottom.
-        n = len(d)
-        y_near = geo.ROAD_CENTRE_Y_M - 0.5 * geo.ROAD_WIDTH_M
-        side_v = np.empty((2 * n, 3), dtype=np.float32)
-        side_v[0::2, 0] = d
-        side_v[1::2, 0] = d
-        side_v[:, 1] = y_near
-        side_v[0::2, 2] = -ROAD_SKIRT_DEPTH_M
-        side_v[1::2, 2] = motion_scale * z
-        side_f = geo.strip_faces(n)
-        marks_v, marks_f = geo.road_marks(d, z, motion_scale=motion_scale)
+        vertices, faces = _road_surface(d, z, motion_scale, tracks)
+        near_z = np.zeros_like(z) if tracks == "left" else z  # (the near side face and the marks)
+        side_v, side_f = _road_side_face(d, near_z, motion_scale)
+        marks_v, marks_f = geo.road_marks(d, near_z, motion_scale=motion_scale)
         s = self._scene
         with self._lock:
             s.add_mesh_simple(

@@ -51,8 +51,8 @@ LEGACY_KEYS: Final[dict[str, tuple[str, ...]]] = {
     "tire_radial_runout_m": ("tire.radial_runout_m",),
     "tire_radial_rate_n_per_m": ("tire.tire_rate_n_per_m",),
 }
-"""The keys of share links made before the setup held the shared models (one flat field per
-slider, one height for every road), and the paths each one sets now: old links keep working."""
+"""The flat keys of older share links (one key per slider, one height for every road) and the
+setup paths each one sets, so that such links still open."""
 
 
 def motion_scale_from_query(query: str) -> float:

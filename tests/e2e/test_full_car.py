@@ -1,4 +1,4 @@
-"""End-to-end: the full car in the dashboard (issue 13), in headless Chromium.
+"""End-to-end: the full car in the dashboard, in headless Chromium.
 
 Switch the model to the full car, put the bump under the left wheels only: the body node of the
 scene must roll (its orientation turns about the car's x axis), the four wheels are drawn, and

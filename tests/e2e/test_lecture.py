@@ -1,4 +1,4 @@
-"""End-to-end: the Lecture tab's tour in headless Chromium (issue 14, part 2).
+"""End-to-end: the Lecture tab's tour in headless Chromium.
 
 One page walks the whole tour with the Next button. After each step the step card says
 "Step k of n", the step's plot tab is the open one, and the readout the step points at shows

@@ -34,7 +34,7 @@ def api() -> OlleyApi:
 def test_health_and_presets(api: OlleyApi) -> None:
     assert api.health().status == "ok"
     presets = api.presets().presets
-    assert len(presets) >= 7  # two lecture examples and five typical vehicles (issue 3)
+    assert len(presets) >= 7  # two lecture examples and five typical vehicles
     assert [c.road_class for c in api.iso8608_classes()] == list(ROAD_CLASSES)
 
 
@@ -158,7 +158,7 @@ def test_identical_requests_are_answered_from_the_cache() -> None:
 
 def test_the_runs_extremes_are_the_apis(api: OlleyApi) -> None:
     # A 12 cm, 0.6 m bump at 72 km/h: both tires leave the ground. The "Over the whole run"
-    # table shows the API's extremes between the samples (issue 10): the travel, the lowest
+    # table shows the API's extremes between the samples: the travel, the lowest
     # load static + min dynamic, and the first lift-off time.
     s = su.set_values(su.Setup(), {"bump.height_m": 0.12, "bump.length_m": 0.6, "speed_m_s": 20.0})
     sim = api.report(rq.report_request(s, ["simulation"])).simulation

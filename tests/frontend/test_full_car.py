@@ -98,8 +98,8 @@ def test_share_link_keeps_the_full_car() -> None:
 
 def test_pipeline_asks_for_what_the_full_car_change_moves(http: TestClient) -> None:
     # The full car rides in the same reports: one request a change, asking only for the
-    # sections whose inputs moved, and its random response in the later request (issue 11's
-    # two requests hold for the full car too).
+    # sections whose inputs moved, and its random response in the later request (the two
+    # requests of a change hold for the full car too).
     api = _api(http)
     pipeline = Pipeline(api)
     pipeline.report(su.Setup())

@@ -1,4 +1,4 @@
-"""The Lecture tab's tour and "Your turn" checks (issue 14, part 2), without a browser.
+"""The Lecture tab's tour and "Your turn" checks, without a browser.
 
 Every step names a preset the API serves, sets only valid setup paths to values the sliders
 hold, opens a plot tab that exists and points at a readout the tab knows. The checker accepts

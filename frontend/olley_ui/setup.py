@@ -6,9 +6,9 @@ made of: the :class:`HalfCarVehicle`, a road of each kind (the chosen one is the
 a road PSD model of each kind (the chosen one is the random response's and the random road's)
 and the tire's :class:`TireParameters`. Every field has a path in the setup
 (``"vehicle.front.spring_rate_n_per_m"``, ``"sine.wavelength_m"``), and :func:`get_value` and
-:func:`set_value` read and write a field by that path: the sliders (:mod:`olley_ui.sliders`)
-and the share link (:mod:`olley_ui.share_link`) name fields so. The choices (dropdowns) and
-their labels are here too. Axle quantities are axle totals, both wheels together, as in the
+:func:`set_value` read and write a field by that path; the sliders (:mod:`olley_ui.sliders`)
+and the share link (:mod:`olley_ui.share_link`) name the fields by it. The choices (dropdowns)
+and their labels are here too. Axle quantities are axle totals, both wheels together, as in the
 half-car schema.
 """
 

@@ -5,15 +5,18 @@
 setup, request worker and animation thread, so students in one class never move each other's
 sliders. The modules, by responsibility:
 
-- :mod:`olley_ui.state`: the setup, held in the shared request models, and its share link;
+- :mod:`olley_ui.setup`: the setup, held in the shared request models, its fields by path;
+- :mod:`olley_ui.sliders`: the sliders, each a field of the setup with its unit and range;
+- :mod:`olley_ui.share_link`: the setup as a URL query string and back;
+- :mod:`olley_ui.report_request`: the setup's report request (the one request of a change);
 - :mod:`olley_ui.layout`: the widgets (``make_gui`` returns their handles);
 - :mod:`olley_ui.pipeline`: setup in, the API's typed report out (one request per change);
 - :mod:`olley_ui.views`: one drawing function per panel;
 - :mod:`olley_ui.animation`: the car driving the simulation;
-- :mod:`olley_ui.explore`: the Explore tab's design sweep: its requests, its carpet of comfort
-  against road holding, its widgets;
-- :mod:`olley_ui.explorer`: the Explore tab's sweeps (foreground or a background job, the newest
-  wins) and its designs applied to the sliders;
+- :mod:`olley_ui.explore`: the Explore tab's design sweep: its inputs and requests
+  (``inputs``), its carpet of comfort against road holding (``carpet``), its widgets
+  (``panel``), and its runs (``runs``: foreground or a background job, the newest wins; designs
+  applied to the sliders);
 - :mod:`olley_ui.session`: one tab, wiring the others together;
 - :mod:`olley_ui.health`, :mod:`olley_ui.client`, :mod:`olley_ui.viser_internals`.
 

@@ -1,12 +1,14 @@
-"""The Explore tab of one browser tab: its callbacks, its sweeps and the current design's point.
+"""The Explore tab's runs, for one browser tab: its callbacks, its sweeps and the current
+design's point.
 
 :func:`run_sweep` is the sweep's data path: one ``POST /half-car/sweep`` answered in the request,
 or, for a large grid, a background job that it follows (``GET`` its status for the progress bar,
 then its result) and deletes at the end, also when a newer sweep makes it stale. The
-:class:`Explorer` wires the widgets of :mod:`olley_ui.explore` and runs two latest-wins workers:
-one for the sweeps (a new sweep makes the old one stale: its job is deleted, a late answer is
-dropped) and one for the current design's point, asked for once the sliders rest. Its sliders are
-the session's: "Apply" hands a design to the session, which sets them as a preset does.
+:class:`Explorer` wires the widgets of :mod:`olley_ui.explore.panel` and runs two latest-wins
+workers: one for the sweeps (a new sweep makes the old one stale: its job is deleted, a late
+answer is dropped) and one for the current design's point, asked for once the sliders rest. Its
+sliders are the session's: "Apply" hands a design to the session, which sets them as a preset
+does.
 """
 
 from __future__ import annotations
@@ -21,15 +23,12 @@ from typing import Any
 
 from olley_shared.schemas.sweep import HalfCarSweepRequest, HalfCarSweepResponse
 
-from olley_ui import state as st
+from olley_ui import setup as su
+from olley_ui import sliders as sl
 from olley_ui.client import ApiError, OlleyApi
-from olley_ui.explore import (
+from olley_ui.explore.carpet import (
     CHART_HEIGHT_PX,
-    PARAMETER_LABELS,
     Carpet,
-    ExploreGui,
-    SweepInputError,
-    SweepInputs,
     carpet_traces,
     changed_parameters,
     chart_axes,
@@ -38,17 +37,25 @@ from olley_ui.explore import (
     chart_series,
     chart_title,
     current_design,
+    make_carpet,
+)
+from olley_ui.explore.inputs import (
+    PARAMETER_LABELS,
+    SweepInputError,
+    SweepInputs,
     current_request,
     default_axis,
+    sweep_request,
+)
+from olley_ui.explore.panel import (
+    ExploreGui,
     design_html,
     front_options,
     legend_html,
-    make_carpet,
     read_inputs,
     show_axis,
     status_html,
     summary_text,
-    sweep_request,
 )
 from olley_ui.worker import LatestWinsWorker
 
@@ -131,7 +138,7 @@ class Explorer:
         *,
         api: OlleyApi,
         client: Any,
-        get_setup: Callable[[], st.Setup],
+        get_setup: Callable[[], su.Setup],
         apply: Callable[[Mapping[str, float]], None],
         name: str = "olley-explore",
     ) -> None:
@@ -150,7 +157,7 @@ class Explorer:
         setup = get_setup()
         self._mirrored = (setup.speed_m_s, setup.iso8608.road_class)
         self.worker: LatestWinsWorker[SweepJob] = LatestWinsWorker(self._sweep, name=name)
-        self.marker_worker: LatestWinsWorker[st.Setup] = LatestWinsWorker(
+        self.marker_worker: LatestWinsWorker[su.Setup] = LatestWinsWorker(
             self._follow, name=f"{name}-current"
         )
         w = widgets
@@ -178,13 +185,13 @@ class Explorer:
 
         return on_update
 
-    def setup_changed(self, setup: st.Setup) -> None:
+    def setup_changed(self, setup: su.Setup) -> None:
         """The tab's setup changed: follow its road and speed, and move the current design's
         point once the sliders rest."""
         speed, road_class = setup.speed_m_s, setup.iso8608.road_class
         with self._lock:
             if speed != self._mirrored[0]:
-                self.w.speed.value = st.SLIDER_BY_PATH["speed_m_s"].to_display(speed)
+                self.w.speed.value = sl.SLIDER_BY_PATH["speed_m_s"].to_display(speed)
             if road_class != self._mirrored[1] and setup.psd_kind == "iso8608":
                 self.w.road.value = self.w.class_labels[road_class]
             self._mirrored = (speed, road_class)
@@ -323,7 +330,7 @@ class Explorer:
 
     # --- the current design's point (the marker worker's thread) ---
 
-    def _follow(self, setup: st.Setup, is_stale: Callable[[], bool]) -> None:
+    def _follow(self, setup: su.Setup, is_stale: Callable[[], bool]) -> None:
         carpet = self.carpet
         if carpet is None:
             return
@@ -344,7 +351,7 @@ class Explorer:
             return
         request = current_request(setup, carpet.inputs)
         if carpet.current is not None and all(
-            carpet.current.values[p] == st.get_value(setup, p) for p in carpet.paths
+            carpet.current.values[p] == su.get_value(setup, p) for p in carpet.paths
         ):
             return
         deadline = time.perf_counter() + REST_S

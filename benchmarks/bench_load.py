@@ -42,14 +42,15 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 import httpx
-from olley_ui import state as st
+from olley_ui import report_request as rq
+from olley_ui import setup as su
 
 from benchmarks.bench_api import BODY as FREQUENCY_BODY
 from benchmarks.bench_api import PATH as FREQUENCY_PATH
 from tests.e2e.harness import free_port
 
 HERE = Path(__file__).resolve().parent
-REPORT_BODY = st.report_request(st.Setup()).model_dump_json().encode()
+REPORT_BODY = rq.report_request(su.Setup()).model_dump_json().encode()
 
 
 @dataclass
@@ -143,8 +144,8 @@ def _distinct_frequency_bodies(n: int) -> list[dict[str, object]]:
 
 def _distinct_report_bodies(n: int) -> list[bytes]:
     return [
-        st.report_request(
-            st.set_value(st.Setup(), "vehicle.front.spring_rate_n_per_m", 30_000.0 + 0.5 * k)
+        rq.report_request(
+            su.set_value(su.Setup(), "vehicle.front.spring_rate_n_per_m", 30_000.0 + 0.5 * k)
         )
         .model_dump_json()
         .encode()

@@ -5,11 +5,11 @@ Run by hand (not a test)::
     .venv/bin/python benchmarks/bench_report.py [--rounds 7] [--number 20]
 
 It times ``olley.api.services.report.report`` and the JSON encoding of its answer (what the API
-does for ``POST /half-car/report`` once the request is parsed) for the dashboard's default setup:
-the sections of a slider change (``olley_ui.state.SLIDER_SECTIONS``), then the later request's,
-with the half car and with the full car, then each section alone. The cases alternate within
-each round, so that a noisy machine slows them alike; the figure is the median over the rounds
-of each round's median.
+does for ``POST /half-car/report`` once the request is parsed) for the dashboard's default
+setup: the sections of a slider change (``olley_ui.report_request.SLIDER_SECTIONS``), then the
+later request's, with the half car and with the full car, then each section alone. The cases
+alternate within each round, so that a noisy machine slows them alike; the figure is the median
+over the rounds of each round's median.
 """
 
 from __future__ import annotations
@@ -29,7 +29,8 @@ from olley.api.responses import json_bytes
 from olley.api.services.report import report
 from olley_shared.schemas.report import HalfCarReportRequest
 from olley_shared.vocabulary import MAX_SIMULATION_SAMPLES
-from olley_ui import state as st
+from olley_ui import report_request as rq
+from olley_ui import setup as su
 
 
 def _case(request: HalfCarReportRequest) -> Callable[[], int]:
@@ -44,16 +45,16 @@ def main() -> int:
     parser.add_argument("--rounds", type=int, default=7)
     parser.add_argument("--number", type=int, default=20, help="calls per case per round")
     args = parser.parse_args()
-    half = st.Setup()
-    full = st.set_value(half, "model", "full")
+    half = su.Setup()
+    full = su.set_value(half, "model", "full")
     cases: dict[str, Callable[[], int]] = {
-        "half car, slider change": _case(st.report_request(half)),
-        "half car, later request": _case(st.report_request(half, st.LATER_SECTIONS)),
-        "full car, slider change": _case(st.report_request(full)),
-        "full car, later request": _case(st.report_request(full, st.LATER_SECTIONS)),
+        "half car, slider change": _case(rq.report_request(half)),
+        "half car, later request": _case(rq.report_request(half, rq.LATER_SECTIONS)),
+        "full car, slider change": _case(rq.report_request(full)),
+        "full car, later request": _case(rq.report_request(full, rq.LATER_SECTIONS)),
     }
-    for section in st.report_request(full, [*st.SLIDER_SECTIONS, *st.LATER_SECTIONS]).sections:
-        cases[f"  {section}"] = _case(st.report_request(full, [section]))
+    for section in rq.report_request(full, [*rq.SLIDER_SECTIONS, *rq.LATER_SECTIONS]).sections:
+        cases[f"  {section}"] = _case(rq.report_request(full, [section]))
     sizes = {name: run() for name, run in cases.items()}  # (warm-up)
     medians: dict[str, list[float]] = {name: [] for name in cases}
     for _ in range(args.rounds):

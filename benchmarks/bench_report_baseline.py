@@ -62,22 +62,23 @@ WORKER = textwrap.dedent(
 
 def _bodies() -> dict[str, object]:
     from olley.api.main import create_app
-    from olley_ui import state as st
+    from olley_ui import report_request as rq
+    from olley_ui import setup as su
 
-    half = st.Setup()
-    full = st.set_value(half, "model", "full")
+    half = su.Setup()
+    full = su.set_value(half, "model", "full")
     spec = create_app().openapi()
     report = spec["paths"]["/api/v1/half-car/report"]["post"]["requestBody"]["content"]
     everything = report["application/json"]["examples"]["everything"]["value"]
 
-    def body(setup: st.Setup, *sections: object) -> object:
-        return st.report_request(setup, *sections).model_dump(mode="json")  # type: ignore[arg-type]
+    def body(setup: su.Setup, *sections: object) -> object:
+        return rq.report_request(setup, *sections).model_dump(mode="json")  # type: ignore[arg-type]
 
     return {
         "half car, slider change": body(half),
-        "half car, later request": body(half, st.LATER_SECTIONS),
+        "half car, later request": body(half, rq.LATER_SECTIONS),
         "full car, slider change": body(full),
-        "full car, later request": body(full, st.LATER_SECTIONS),
+        "full car, later request": body(full, rq.LATER_SECTIONS),
         "documented example: everything": everything,
     }
 

@@ -130,8 +130,16 @@ def test_identical_requests_are_answered_from_the_cache() -> None:
                 "body_frequency_approx_hz": 1.0,
                 "wheel_hop_frequency_approx_hz": 10.0,
                 "modes": [
-                    {"natural_frequency_hz": 1.0, "damping_ratio": 0.2},
-                    {"natural_frequency_hz": 10.0, "damping_ratio": 0.3},
+                    {
+                        "natural_frequency_hz": 1.0,
+                        "damped_frequency_hz": 1.0 * (1 - 0.2**2) ** 0.5,
+                        "damping_ratio": 0.2,
+                    },
+                    {
+                        "natural_frequency_hz": 10.0,
+                        "damped_frequency_hz": 10.0 * (1 - 0.3**2) ** 0.5,
+                        "damping_ratio": 0.3,
+                    },
                 ],
             },
         )

@@ -41,8 +41,16 @@ def _modes(body: float, wheel: float) -> QuarterCarModesResponse:
             "body_frequency_approx_hz": body,
             "wheel_hop_frequency_approx_hz": wheel,
             "modes": [
-                {"natural_frequency_hz": body, "damping_ratio": 0.25},
-                {"natural_frequency_hz": wheel, "damping_ratio": 0.3},
+                {
+                    "natural_frequency_hz": body,
+                    "damped_frequency_hz": body * (1 - 0.25**2) ** 0.5,
+                    "damping_ratio": 0.25,
+                },
+                {
+                    "natural_frequency_hz": wheel,
+                    "damped_frequency_hz": wheel * (1 - 0.3**2) ** 0.5,
+                    "damping_ratio": 0.3,
+                },
             ],
         }
     )
@@ -108,6 +116,7 @@ def test_half_car_line() -> None:
             "modes": [
                 {
                     "natural_frequency_hz": 1.1,
+                    "damped_frequency_hz": 1.1 * (1 - 0.25**2) ** 0.5,
                     "damping_ratio": 0.25,
                     "undamped_frequency_hz": 1.13,
                     "shape": shape,
@@ -115,6 +124,7 @@ def test_half_car_line() -> None:
                 },
                 {
                     "natural_frequency_hz": 11.5,
+                    "damped_frequency_hz": 11.5 * (1 - 0.3**2) ** 0.5,
                     "damping_ratio": 0.3,
                     "undamped_frequency_hz": 12.0,
                     "shape": shape,

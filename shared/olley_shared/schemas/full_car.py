@@ -21,7 +21,7 @@ from olley_shared.schemas.half_car import (
     SimulationRun,
 )
 from olley_shared.schemas.pitch_bounce import OlleyRuleOut
-from olley_shared.schemas.quarter_car import QuarterCarVehicle
+from olley_shared.schemas.quarter_car import DAMPED_FREQUENCY, NATURAL_FREQUENCY, QuarterCarVehicle
 from olley_shared.schemas.random_response import SpatialBand
 from olley_shared.schemas.road import PsdModel
 from olley_shared.vocabulary import (
@@ -105,7 +105,8 @@ class FullCarModeShape(ApiModel):
 class FullCarModeOut(ApiModel):
     """One mode of the full car."""
 
-    natural_frequency_hz: float = Field(description="Damped natural frequency |λ|/2π [Hz].")
+    natural_frequency_hz: float = Field(description=NATURAL_FREQUENCY)
+    damped_frequency_hz: float = Field(description=DAMPED_FREQUENCY)
     damping_ratio: float = Field(description="Damping ratio −Re λ/|λ| [-].")
     undamped_frequency_hz: float = Field(description="Undamped natural frequency [Hz].")
     name: FullCarModeName = Field(description="What the mode mostly is.")

@@ -23,7 +23,7 @@ from olley_shared.schemas.common import (
     quantity,
 )
 from olley_shared.schemas.pitch_bounce import PitchBounceVehicle
-from olley_shared.schemas.quarter_car import QuarterCarVehicle
+from olley_shared.schemas.quarter_car import DAMPED_FREQUENCY, NATURAL_FREQUENCY, QuarterCarVehicle
 from olley_shared.schemas.road import PsdModel
 from olley_shared.vocabulary import (
     MAX_PROFILE_SAMPLES,
@@ -86,7 +86,8 @@ class HalfCarModeShape(ApiModel):
 class HalfCarModeOut(ApiModel):
     """One mode of the half car."""
 
-    natural_frequency_hz: float = Field(description="Damped natural frequency |λ|/2π [Hz].")
+    natural_frequency_hz: float = Field(description=NATURAL_FREQUENCY)
+    damped_frequency_hz: float = Field(description=DAMPED_FREQUENCY)
     damping_ratio: float = Field(description="Damping ratio −Re λ/|λ| [-].")
     undamped_frequency_hz: float = Field(description="Undamped natural frequency [Hz].")
     shape: HalfCarModeShape = Field(description="Normalised mode shape.")

@@ -39,10 +39,22 @@ class QuarterCarVehicle(ApiModel):
     )
 
 
-class ModeOut(ApiModel):
-    """One damped mode: natural frequency |λ|/2π and damping ratio −Re λ/|λ|."""
+NATURAL_FREQUENCY = (
+    "Natural frequency |λ|/2π of the eigenvalue λ [Hz]: above the damped frequency, and equal "
+    "to the undamped one only for proportional damping."
+)
+DAMPED_FREQUENCY = (
+    "Damped frequency Im(λ)/2π [Hz]: the frequency of the free oscillation, "
+    "|λ|/2π·√(1 − ζ²); 0 for an overdamped mode (real λ)."
+)
 
-    natural_frequency_hz: float = Field(description="Natural frequency |λ|/2π [Hz].")
+
+class ModeOut(ApiModel):
+    """One damped mode: natural frequency |λ|/2π, damped frequency Im(λ)/2π and damping ratio
+    −Re λ/|λ| of its eigenvalue λ."""
+
+    natural_frequency_hz: float = Field(description=NATURAL_FREQUENCY)
+    damped_frequency_hz: float = Field(description=DAMPED_FREQUENCY)
     damping_ratio: float = Field(description="Damping ratio −Re λ/|λ| [-].")
 
 

@@ -83,6 +83,14 @@ def finite(value: float, name: str) -> float:
     return number
 
 
+def damped_frequency_hz(natural_frequency_hz: float, damping_ratio: float) -> float:
+    """Im(λ)/2π of an eigenvalue λ given |λ|/2π and ζ = −Re λ/|λ|: |λ|/2π·√(1 − ζ²), 0 for an
+    overdamped (real) mode (Wong §7.2, the damped natural frequency ω_n√(1 − ζ²))."""
+    if damping_ratio >= 1.0:
+        return 0.0
+    return finite(natural_frequency_hz * math.sqrt(1.0 - damping_ratio**2), "damped_frequency_hz")
+
+
 def optional_finite(value: float | None) -> float | None:
     """``None`` for an undefined or non-finite value, else the float."""
     if value is None or not math.isfinite(value):
@@ -330,6 +338,9 @@ def quarter_car_modes(result: core_quarter_car.QuarterCarModes) -> QuarterCarMod
         modes=[
             ModeOut(
                 natural_frequency_hz=finite(mode.natural_frequency_hz, "natural_frequency_hz"),
+                damped_frequency_hz=damped_frequency_hz(
+                    mode.natural_frequency_hz, mode.damping_ratio
+                ),
                 damping_ratio=finite(mode.damping_ratio, "damping_ratio"),
             )
             for mode in result.modes
@@ -445,6 +456,9 @@ def half_car_modes(result: core_half_car.HalfCarModes) -> HalfCarModesResponse:
         modes.append(
             HalfCarModeOut(
                 natural_frequency_hz=finite(mode.natural_frequency_hz, "natural_frequency_hz"),
+                damped_frequency_hz=damped_frequency_hz(
+                    mode.natural_frequency_hz, mode.damping_ratio
+                ),
                 damping_ratio=finite(mode.damping_ratio, "damping_ratio"),
                 undamped_frequency_hz=finite(mode.undamped_frequency_hz, "undamped_frequency_hz"),
                 shape=HalfCarModeShape(

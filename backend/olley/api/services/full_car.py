@@ -62,6 +62,9 @@ def modes_of(car: core.FullCar) -> FullCarModesResponse:
         modes=[
             FullCarModeOut(
                 natural_frequency_hz=finite(m.natural_frequency_hz, "natural_frequency_hz"),
+                damped_frequency_hz=convert.damped_frequency_hz(
+                    m.natural_frequency_hz, m.damping_ratio
+                ),
                 damping_ratio=finite(m.damping_ratio, "damping_ratio"),
                 undamped_frequency_hz=finite(m.undamped_frequency_hz, "undamped_frequency_hz"),
                 name=m.name,

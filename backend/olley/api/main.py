@@ -11,16 +11,18 @@ from collections.abc import AsyncIterator
 from contextlib import asynccontextmanager
 
 import anyio.to_thread
-from fastapi import APIRouter, FastAPI
+from fastapi import APIRouter, Depends, FastAPI
 from fastapi.middleware.cors import CORSMiddleware
 from fastapi.routing import APIRoute
 
 from olley import __version__
 from olley.api.config import Settings
+from olley.api.deps import check_acceptable
 from olley.api.docs import install_offline_docs
 from olley.api.middleware.cache import ResponseCacheMiddleware
 from olley.api.middleware.errors import install_error_handlers
 from olley.api.middleware.limits import BodySizeLimitMiddleware
+from olley.api.responses import NOT_ACCEPTABLE
 from olley.api.routes import (
     comfort,
     full_car,
@@ -114,7 +116,12 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     install_offline_docs(app)
     app.state.settings = settings
     for router in ROUTERS:
-        app.include_router(router, prefix=API_PREFIX)
+        app.include_router(
+            router,
+            prefix=API_PREFIX,
+            dependencies=[Depends(check_acceptable)],
+            responses=NOT_ACCEPTABLE,
+        )
     install_error_handlers(app)
     if settings.cors_allow_origins:
         app.add_middleware(

@@ -47,13 +47,19 @@ def preferred_media_type(accept: str | None) -> MediaType:
     Returns
     -------
     {"application/json", "text/csv"}
-        JSON unless ``text/csv`` has a strictly higher quality than every JSON-compatible range
-        (``application/json``, ``application/*``, ``*/*``). No header, or a malformed one: JSON.
+        JSON unless ``text/csv`` has a strictly higher quality than ``application/json``, each
+        taking the quality of the most specific range that matches it (``text/csv``,
+        ``text/*``, ``*/*``). No header, or a malformed one: JSON.
     """
     if not accept:
         return JSON
-    best_csv = 0.0
-    best_json = 0.0
+    items = _accept_items(accept)
+    return CSV if _quality(items, CSV) > _quality(items, JSON) else JSON
+
+
+def _accept_items(accept: str) -> list[tuple[str, float]]:
+    """(media range, quality) of each item of an ``Accept`` header, lower-cased."""
+    items = []
     for item in accept.split(","):
         media, *params = (part.strip() for part in item.split(";"))
         quality = 1.0
@@ -66,12 +72,43 @@ def preferred_media_type(accept: str | None) -> MediaType:
                     quality = 0.0
                 if not math.isfinite(quality):
                     quality = 0.0
-        media = media.lower()
-        if media in ("text/csv", "text/*"):
-            best_csv = max(best_csv, quality if media == "text/csv" else quality * 0.999)
-        if media in ("application/json", "application/*", "*/*"):
-            best_json = max(best_json, quality)
-    return CSV if best_csv > best_json else JSON
+        if media:
+            items.append((media.lower(), quality))
+    return items
+
+
+def _specificity(media_range: str, media_type: str) -> int:
+    """How specifically a media range names a type: 2 exactly, 1 as ``type/*``, 0 as ``*/*``;
+    -1 when it does not match."""
+    if media_range == media_type:
+        return 2
+    kind, _, subtype = media_range.partition("/")
+    if subtype == "*" and media_type.startswith(kind + "/"):
+        return 1
+    return 0 if media_range in ("*/*", "*") else -1
+
+
+def _quality(items: Sequence[tuple[str, float]], media_type: str) -> float:
+    """The quality an ``Accept`` header gives a media type: that of the most specific range
+    that matches it (RFC 9110 §12.5.1), 0 when none does."""
+    ranked = [(_specificity(media, media_type), quality) for media, quality in items]
+    matching = [item for item in ranked if item[0] >= 0]
+    return max(matching)[1] if matching else 0.0
+
+
+def acceptable(accept: str | None, offered: Sequence[str]) -> bool:
+    """Whether an ``Accept`` header admits one of the ``offered`` media types (a quality above
+    0); no header admits anything."""
+    if not accept or not accept.strip():
+        return True
+    items = _accept_items(accept)
+    return any(_quality(items, media_type) > 0.0 for media_type in offered)
+
+
+def offered_media_types(responses: Mapping[int | str, Mapping[str, Any]]) -> tuple[str, ...]:
+    """What an operation can answer with: JSON, and the other types of its 200's ``content``."""
+    content = responses.get(200, {}).get("content", {})
+    return (JSON, *(media for media in content if media != JSON))
 
 
 def _fields(value: Any) -> Any:
@@ -148,6 +185,15 @@ def curve_response(
         return csv_response(curve_columns(model) if csv_columns is None else csv_columns())
     return json_response(model)
 
+
+NOT_ACCEPTABLE: dict[int | str, dict[str, Any]] = {
+    406: {
+        "model": ErrorResponse,
+        "description": "The `Accept` header admits none of the types the operation answers "
+        "with; the message names them.",
+    }
+}
+"""OpenAPI ``responses=`` of every operation (the router-wide Accept check)."""
 
 ERROR_RESPONSES: dict[int | str, dict[str, Any]] = {
     413: {"model": ErrorResponse, "description": "Request body larger than the limit."},

@@ -53,6 +53,12 @@ def _properties(schema: dict[str, Any]) -> set[str]:
     return found
 
 
+RETIRED_SCHEMAS = {"HTTPValidationError": "FastAPI's 422 body, which the job operations once "
+                   "documented; every operation's 422 is Olley's ErrorResponse",
+                   "ValidationError": "an item of HTTPValidationError"}  # fmt: skip
+"""Schemas the spec dropped on purpose, with why: no answer of the API ever had them."""
+
+
 def test_the_spec_only_grows() -> None:
     from olley.api.main import create_app
 
@@ -64,6 +70,8 @@ def test_the_spec_only_grows() -> None:
             assert now["paths"][path][method]["operationId"] == operation["operationId"]
     schemas_before, schemas_now = before["components"]["schemas"], now["components"]["schemas"]
     for name, schema in schemas_before.items():
+        if name in RETIRED_SCHEMAS:
+            continue
         assert name in schemas_now, f"schema {name} is gone"
         lost = _properties(schema) - _properties(schemas_now[name])
         assert not lost, f"schema {name} lost {sorted(lost)}"

@@ -372,3 +372,47 @@ def test_dask_engine_matches_the_numpy_path(tmp_path: Path) -> None:
     local = plan.evaluate(designs)
     for name in QUARTER_CAR_FIGURES:
         np.testing.assert_allclose(figures[name], local[name], rtol=1e-12, err_msg=name)
+
+
+# --- what a script meets ------------------------------------------------------------------------
+
+
+def test_a_waiting_job_says_when_to_ask_again_and_a_done_one_does_not(tmp_path: Path) -> None:
+    client = app_client(tmp_path, sweep_chunk_designs=1)
+    job_id = submit(client, slow_body(300))
+    running = client.get(f"/api/v1/jobs/{job_id}")
+    assert strict_json(running.content)["state"] in ("queued", "running")
+    assert running.headers["retry-after"] == "1"
+    early = client.get(f"/api/v1/jobs/{job_id}/result")
+    assert early.status_code == 409 and early.headers["retry-after"] == "1"
+    seen = poll(client, job_id)
+    # at most 4 decimals: 0.245, never 0.24500000000000002
+    assert all(round(s["progress"], 4) == s["progress"] for s in seen)
+    assert "retry-after" not in client.get(f"/api/v1/jobs/{job_id}").headers
+
+
+def test_the_result_validates_against_its_documented_schema(tmp_path: Path) -> None:
+    from olley_shared.schemas.sweep import QuarterCarSweepResponse
+
+    spec = create_app().openapi()
+    content = spec["paths"]["/api/v1/jobs/{job_id}/result"]["get"]["responses"]["200"]["content"]
+    refs = {
+        item["$ref"].rsplit("/", 1)[-1] for item in content["application/json"]["schema"]["anyOf"]
+    }
+    assert refs == {"QuarterCarSweepResponse", "HalfCarSweepResponse"}
+    client = app_client(tmp_path)
+    job_id = submit(client, BODY)
+    assert poll(client, job_id)[-1]["state"] == "done"
+    result = client.get(f"/api/v1/jobs/{job_id}/result")
+    QuarterCarSweepResponse.model_validate_json(result.content)
+
+
+def test_every_422_is_olleys_own_error_body() -> None:
+    spec = create_app().openapi()
+    assert "HTTPValidationError" not in spec["components"]["schemas"]
+    for path, operations in spec["paths"].items():
+        for method, operation in operations.items():
+            error = operation["responses"].get("422")
+            if error is not None:
+                schema = error["content"]["application/json"]["schema"]
+                assert schema == {"$ref": "#/components/schemas/ErrorResponse"}, (method, path)

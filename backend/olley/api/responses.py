@@ -127,9 +127,13 @@ def json_bytes(model: BaseModel) -> bytes:
     return orjson.dumps(model, default=_fields)
 
 
-def json_response(model: BaseModel, status_code: int = 200) -> Response:
+def json_response(
+    model: BaseModel, status_code: int = 200, headers: Mapping[str, str] | None = None
+) -> Response:
     """A JSON answer of the model (see :func:`json_bytes`)."""
-    return Response(content=json_bytes(model), status_code=status_code, media_type=JSON)
+    return Response(
+        content=json_bytes(model), status_code=status_code, media_type=JSON, headers=headers
+    )
 
 
 def raw_json_response(content: Any, status_code: int = 200) -> Response:

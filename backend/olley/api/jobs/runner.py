@@ -27,6 +27,9 @@ PROGRESS_STEPS = 20
 """A job of fewer than ``PROGRESS_STEPS × sweep_chunk_designs`` designs is cut into about this many
 chunks, so its progress moves in steps even for a dashboard's grid."""
 
+PROGRESS_DIGITS = 4
+"""A status gives the progress to 1e-4 (0.245, not 0.24500000000000002)."""
+
 MIN_CHUNK_DESIGNS = 256
 """The smallest chunk: below it a task's overhead outweighs its computation."""
 
@@ -120,7 +123,7 @@ def status(store: JobStore, job_id: str) -> JobStatus | None:
     return JobStatus(
         job_id=job_id,
         state=job_state,
-        progress=float(state["progress"]),
+        progress=round(float(state["progress"]), PROGRESS_DIGITS),
         count=int(state["count"]),
         result_url=f"{status_url(job_id)}/result" if job_state == "done" else None,
         error=state.get("error"),

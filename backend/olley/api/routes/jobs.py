@@ -6,7 +6,7 @@ from typing import Annotated, Any
 
 from fastapi import APIRouter, HTTPException, Path, Response
 from olley_shared.schemas.common import ErrorResponse
-from olley_shared.schemas.sweep import JobStatus
+from olley_shared.schemas.sweep import HalfCarSweepResponse, JobStatus, QuarterCarSweepResponse
 
 from olley.api.deps import MediaTypeDep, SettingsDep
 from olley.api.responses import CSV, json_response, raw_json_response
@@ -17,8 +17,12 @@ router = APIRouter(prefix="/jobs", tags=["design sweeps"])
 JobId = Annotated[str, Path(description="The job's id (from the 202 of a background sweep).")]
 
 _NOT_FOUND: dict[int | str, dict[str, Any]] = {
-    404: {"model": ErrorResponse, "description": "No such job (or it was deleted)."}
+    404: {"model": ErrorResponse, "description": "No such job (or it was deleted)."},
+    422: {"model": ErrorResponse, "description": "Invalid input: the message names the field."},
 }
+
+POLL_AFTER_S = 1
+"""The ``Retry-After`` of a queued or running job's status [s]: how soon to ask again."""
 
 
 def _missing(job_id: str) -> HTTPException:
@@ -33,17 +37,20 @@ def _missing(job_id: str) -> HTTPException:
     summary="A background sweep's state and progress",
 )
 async def job_status(job_id: JobId, settings: SettingsDep) -> Response:
-    """`state` is "queued", "running", "done" or "failed"; `progress` (0 to 1, the share of the
-    designs evaluated) never goes back; `result_url` once done, `error` if failed."""
+    """`state` is "queued", "running", "done" or "failed"; `progress` (0 to 1 in steps of 1e-4,
+    the share of the designs evaluated) never goes back; `result_url` once done, `error` if
+    failed. While the job is queued or running, the `Retry-After` header says how many seconds
+    to wait before asking again."""
     found = sweeps.job_status(settings, job_id)
     if found is None:
         raise _missing(job_id)
-    return json_response(found)
+    waiting = found.state in ("queued", "running")
+    return json_response(found, headers={"Retry-After": str(POLL_AFTER_S)} if waiting else None)
 
 
 @router.get(
     "/{job_id}/result",
-    response_model=None,
+    response_model=QuarterCarSweepResponse | HalfCarSweepResponse,
     responses={
         200: {
             "description": "The sweep's answer, as the foreground sweep's: JSON, or CSV with "
@@ -62,8 +69,11 @@ def job_result(job_id: JobId, settings: SettingsDep, media: MediaTypeDep) -> Res
     if found is None:
         raise _missing(job_id)
     if isinstance(found, JobStatus):
+        waiting = found.state in ("queued", "running")
         raise HTTPException(
-            status_code=409, detail=f"job {job_id!r} is {found.state}, not done: no result"
+            status_code=409,
+            detail=f"job {job_id!r} is {found.state}, not done: no result",
+            headers={"Retry-After": str(POLL_AFTER_S)} if waiting else None,
         )
     if media == CSV:
         return Response(content=found.csv(), media_type="text/csv; charset=utf-8")

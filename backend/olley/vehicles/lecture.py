@@ -192,6 +192,7 @@ def quarter_car_preset() -> Preset:
     )
     return Preset(
         key="lecture-quarter-car",
+        aliases=("lecture-quarter-car-exercise", "wong-quarter-car"),
         name="Lecture quarter car (1814/181 kg, 88/704 kN/m)",
         description="The lecture's quarter-car worked example: body 1.044 Hz and wheel hop "
         "10.53 Hz exact (1.045 Hz and 10.53 Hz approximate), extended to a half car.",
@@ -247,6 +248,7 @@ def pitch_bounce_preset() -> Preset:
     car = lecture_half_car()
     return Preset(
         key="lecture-pitch-bounce",
+        aliases=("lecture-half-car", "lecture-pitch-bounce-exercise"),
         name="Lecture pitch-bounce car (2120 kg, 35/38 kN/m)",
         description="The lecture's pitch-bounce worked example: D1 34.43, D2 6.83, D3 39.26; "
         "0.89 Hz and 1.04 Hz; oscillation centres −2.095 m and +0.844 m; completed into a half "

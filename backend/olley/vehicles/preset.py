@@ -48,6 +48,9 @@ class Preset:
         Roll natural frequency [Hz] where known (Olley's rule 4), else ``None``.
     sources : Mapping[str, str]
         Source of, or assumption behind, every value, keyed by its path.
+    aliases : tuple of str
+        Other keys that name the preset by what it is (``"lecture-half-car"``); a request may
+        name it by any of them.
     """
 
     key: str
@@ -59,6 +62,13 @@ class Preset:
     full_car: FullCar | None
     roll_frequency_hz: float | None
     sources: Mapping[str, str]
+    aliases: tuple[str, ...] = ()
+
+    @property
+    def models(self) -> tuple[str, ...]:
+        """The car models the preset fills, by their field names."""
+        models = ("quarter_car", "half_car", "pitch_bounce")
+        return models if self.full_car is None else (*models, "full_car")
 
 
 LECTURE = "MECA0525 'Comfort and road holding'"

@@ -59,6 +59,7 @@ class Design:
     """
 
     key: str
+    aliases: tuple[str, ...]
     name: str
     description: str
     sprung_mass_kg: float
@@ -266,6 +267,7 @@ def typical_preset(design: Design) -> Preset:
     )
     return Preset(
         key=design.key,
+        aliases=design.aliases,
         name=design.name,
         description=design.description,
         quarter_car=front_corner(car),
@@ -280,6 +282,7 @@ def typical_preset(design: Design) -> Preset:
 DESIGNS: tuple[Design, ...] = (
     Design(
         key="small-car",
+        aliases=("small-hatchback", "b-segment"),
         name="Typical small car",
         description="A front-engined B-segment hatchback, two occupants.",
         sprung_mass_kg=950.0,
@@ -303,6 +306,7 @@ DESIGNS: tuple[Design, ...] = (
     ),
     Design(
         key="sedan",
+        aliases=("saloon", "d-segment"),
         name="Typical sedan",
         description="A front-engined D-segment saloon, two occupants.",
         sprung_mass_kg=1400.0,
@@ -326,6 +330,7 @@ DESIGNS: tuple[Design, ...] = (
     ),
     Design(
         key="sports-car",
+        aliases=("mid-engined-two-seater",),
         name="Typical sports car",
         description="A mid-engined two-seater with a firm suspension.",
         sprung_mass_kg=1250.0,
@@ -349,6 +354,7 @@ DESIGNS: tuple[Design, ...] = (
     ),
     Design(
         key="suv",
+        aliases=("sport-utility-vehicle",),
         name="Typical SUV",
         description="A mid-size sport-utility vehicle on independent suspension.",
         sprung_mass_kg=1900.0,
@@ -372,6 +378,7 @@ DESIGNS: tuple[Design, ...] = (
     ),
     Design(
         key="light-truck",
+        aliases=("pickup", "pickup-truck"),
         name="Typical light truck",
         description="An unladen pickup with a solid rear axle on leaf springs.",
         sprung_mass_kg=1800.0,

@@ -12,6 +12,7 @@ from pydantic import ConfigDict, Field, create_model, model_validator
 from pydantic.config import JsonDict
 
 from olley_shared import lecture_vehicles
+from olley_shared.schemas.car_input import CarRequest
 from olley_shared.schemas.comfort import ComfortWords
 from olley_shared.schemas.common import ApiModel, FrequencyGrid, curve, phase, quantity
 from olley_shared.schemas.half_car import (
@@ -90,6 +91,18 @@ class FullCarVehicle(ApiModel):
     rear: FullCarAxle = Field(description="The rear axle, per wheel.")
 
 
+class FullCarVehicleRequest(CarRequest):
+    """Body of ``POST /api/v1/full-car/modes`` and ``/full-car/equivalents``: the full car, or a
+    preset's."""
+
+    PRESET_MODEL = "full_car"
+    LEGACY_FIELDS = frozenset(FullCarVehicle.model_fields)
+
+    model_config = ConfigDict(json_schema_extra={"examples": [{"vehicle": LECTURE_FULL_CAR}]})
+
+    vehicle: FullCarVehicle = Field(description="The full car, per wheel.")
+
+
 class FullCarModeShape(ApiModel):
     """An undamped mode shape, its largest-magnitude component +1."""
 
@@ -154,8 +167,10 @@ class FullCarEquivalentsResponse(ApiModel):
     )
 
 
-class FullCarFrequencyRequest(FrequencyGrid):
+class FullCarFrequencyRequest(CarRequest, FrequencyGrid):
     """Body of ``POST /api/v1/full-car/frequency-response``."""
+
+    PRESET_MODEL = "full_car"
 
     model_config = ConfigDict(
         json_schema_extra={
@@ -222,8 +237,10 @@ class FullCarFrequencyResponse(ApiModel):
     rear_right_dynamic_tire_load_n_per_m: list[float] = curve("Rear right dynamic tire load", "N/m")
 
 
-class FullCarRandomRequest(SpatialBand):
+class FullCarRandomRequest(CarRequest, SpatialBand):
     """Body of ``POST /api/v1/full-car/random-response``."""
+
+    PRESET_MODEL = "full_car"
 
     model_config = ConfigDict(
         json_schema_extra={
@@ -286,9 +303,11 @@ class FullCarRandomResponse(ApiModel):
     )
 
 
-class FullCarSimulationRequest(SimulationRun):
+class FullCarSimulationRequest(CarRequest, SimulationRun):
     """Body of ``POST /api/v1/full-car/simulate``: the full car over a road under one or both
     tracks."""
+
+    PRESET_MODEL = "full_car"
 
     model_config = ConfigDict(
         json_schema_extra={

@@ -14,6 +14,7 @@ from pydantic import ConfigDict, Field, ValidationInfo, field_validator, model_v
 from pydantic.config import JsonDict
 
 from olley_shared import lecture_vehicles
+from olley_shared.schemas.car_input import CarRequest
 from olley_shared.schemas.common import (
     ApiModel,
     FrequencyGrid,
@@ -74,6 +75,18 @@ class HalfCarVehicle(ApiModel):
     rear: Axle = Field(description="The rear axle.")
 
 
+class HalfCarVehicleRequest(CarRequest):
+    """Body of ``POST /api/v1/half-car/modes`` and ``/half-car/equivalents``: the half car, or a
+    preset's."""
+
+    PRESET_MODEL = "half_car"
+    LEGACY_FIELDS = frozenset(HalfCarVehicle.model_fields)
+
+    model_config = ConfigDict(json_schema_extra={"examples": [{"vehicle": LECTURE_HALF_CAR}]})
+
+    vehicle: HalfCarVehicle = Field(description="The half car.")
+
+
 class HalfCarModeShape(ApiModel):
     """An undamped mode shape, scaled so that its largest-magnitude component is +1."""
 
@@ -128,8 +141,10 @@ class HalfCarEquivalentsResponse(ApiModel):
     )
 
 
-class HalfCarFrequencyRequest(FrequencyGrid):
+class HalfCarFrequencyRequest(CarRequest, FrequencyGrid):
     """Body of ``POST /api/v1/half-car/frequency-response``."""
+
+    PRESET_MODEL = "half_car"
 
     model_config = ConfigDict(
         json_schema_extra={
@@ -400,8 +415,10 @@ class SimulationRun(ApiModel):
         return value
 
 
-class HalfCarSimulationRequest(SimulationRun):
+class HalfCarSimulationRequest(CarRequest, SimulationRun):
     """Body of ``POST /api/v1/half-car/simulate``: the half car driving over a road."""
+
+    PRESET_MODEL = "half_car"
 
     model_config = ConfigDict(
         json_schema_extra={

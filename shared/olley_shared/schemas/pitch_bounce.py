@@ -8,6 +8,7 @@ from pydantic import ConfigDict, Field
 from pydantic.config import JsonDict
 
 from olley_shared import lecture_vehicles
+from olley_shared.schemas.car_input import CarRequest
 from olley_shared.schemas.common import ApiModel, quantity
 
 LECTURE_PITCH_BOUNCE: JsonDict = cast(JsonDict, lecture_vehicles.LECTURE_PITCH_BOUNCE)
@@ -39,15 +40,23 @@ class PitchBounceVehicle(ApiModel):
     )
 
 
-class PitchBounceModesRequest(PitchBounceVehicle):
-    """Body of ``POST /api/v1/pitch-bounce/modes``: the vehicle, optionally its roll frequency."""
+class PitchBounceModesRequest(CarRequest):
+    """Body of ``POST /api/v1/pitch-bounce/modes``: the vehicle (or a preset's pitch-bounce
+    model), optionally its roll frequency."""
+
+    PRESET_MODEL = "pitch_bounce"
+    LEGACY_FIELDS = frozenset(PitchBounceVehicle.model_fields)
 
     model_config = ConfigDict(
         json_schema_extra={
-            "examples": [LECTURE_PITCH_BOUNCE, {**LECTURE_PITCH_BOUNCE, "roll_frequency_hz": 1.0}]
+            "examples": [
+                {"vehicle": LECTURE_PITCH_BOUNCE},
+                {"vehicle": LECTURE_PITCH_BOUNCE, "roll_frequency_hz": 1.0},
+            ]
         }
     )
 
+    vehicle: PitchBounceVehicle = Field(description="The pitch-bounce vehicle.")
     roll_frequency_hz: float | None = quantity(
         "Roll natural frequency, for Olley's rule 4 (null: rule 4 is not assessed)",
         "Hz",

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from pydantic import Field
 
+from olley_shared.schemas.car_input import PresetModel
 from olley_shared.schemas.common import ApiModel, quantity
 from olley_shared.schemas.full_car import FullCarVehicle
 from olley_shared.schemas.half_car import HalfCarVehicle
@@ -15,6 +16,17 @@ class Preset(ApiModel):
     """A named vehicle with every model's parameters and the source of every value."""
 
     key: str = Field(description='Stable identifier, e.g. "lecture-pitch-bounce".')
+    aliases: list[str] = Field(
+        default_factory=list,
+        description='Other keys that say what the preset is, e.g. "lecture-half-car"; a request '
+        'may give any of them as "preset".',
+    )
+    models: list[PresetModel] = Field(
+        default_factory=list,
+        description='The car models the preset fills: "quarter_car", "half_car", "pitch_bounce" '
+        'and, where it has roll data, "full_car"; a request takes the preset\'s car of its own '
+        "model.",
+    )
     name: str = Field(description="Human name.")
     description: str = Field(description="What the vehicle is and where it comes from.")
     quarter_car: QuarterCarVehicle = Field(

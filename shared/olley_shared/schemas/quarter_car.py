@@ -8,6 +8,7 @@ from pydantic import ConfigDict, Field, ValidationInfo, field_validator
 from pydantic.config import JsonDict
 
 from olley_shared import lecture_vehicles
+from olley_shared.schemas.car_input import CarRequest
 from olley_shared.schemas.common import ApiModel, FrequencyGrid, curve, phase, quantity
 from olley_shared.vocabulary import QuarterCarParameter
 
@@ -37,6 +38,17 @@ class QuarterCarVehicle(ApiModel):
     tire_damping_n_s_per_m: float = quantity(
         "Tire damping c_t", "N·s/m", default=0.0, ge=0.0, le=1e9
     )
+
+
+class QuarterCarModesRequest(CarRequest):
+    """Body of ``POST /api/v1/quarter-car/modes``: the quarter car, or a preset's."""
+
+    PRESET_MODEL = "quarter_car"
+    LEGACY_FIELDS = frozenset(QuarterCarVehicle.model_fields)
+
+    model_config = ConfigDict(json_schema_extra={"examples": [{"vehicle": LECTURE_QUARTER_CAR}]})
+
+    vehicle: QuarterCarVehicle = Field(description="The quarter car.")
 
 
 NATURAL_FREQUENCY = (
@@ -78,8 +90,10 @@ class QuarterCarModesResponse(ApiModel):
     )
 
 
-class QuarterCarFrequencyRequest(FrequencyGrid):
+class QuarterCarFrequencyRequest(CarRequest, FrequencyGrid):
     """Body of ``POST /api/v1/quarter-car/frequency-response``: a vehicle plus the grid."""
+
+    PRESET_MODEL = "quarter_car"
 
     model_config = ConfigDict(
         json_schema_extra={
@@ -118,8 +132,10 @@ class QuarterCarFrequencyResponse(ApiModel):
     dynamic_tire_load_phase_deg: list[float] = phase("(k_tr + jω c_t)(Z0 − Z2)/Z0")
 
 
-class QuarterCarParameterStudyRequest(FrequencyGrid):
+class QuarterCarParameterStudyRequest(CarRequest, FrequencyGrid):
     """Body of ``POST /api/v1/quarter-car/parameter-study``: one response per parameter value."""
+
+    PRESET_MODEL = "quarter_car"
 
     model_config = ConfigDict(
         json_schema_extra={

@@ -6,6 +6,7 @@ from typing import Any, Literal, Self
 
 from pydantic import ConfigDict, Field, model_validator
 
+from olley_shared.schemas.car_input import CarRequest
 from olley_shared.schemas.comfort import ComfortWords
 from olley_shared.schemas.common import ApiModel, curve, quantity
 from olley_shared.schemas.half_car import LECTURE_HALF_CAR, HalfCarVehicle
@@ -74,8 +75,10 @@ class _RandomBase(RandomBand):
     )
 
 
-class QuarterCarRandomRequest(_RandomBase):
+class QuarterCarRandomRequest(CarRequest, _RandomBase):
     """Body of ``POST /api/v1/quarter-car/random-response``."""
+
+    PRESET_MODEL = "quarter_car"
 
     model_config = ConfigDict(
         json_schema_extra={
@@ -187,8 +190,10 @@ class QuarterCarRandomResponse(ApiModel):
     )
 
 
-class HalfCarRandomRequest(_RandomBase):
+class HalfCarRandomRequest(CarRequest, _RandomBase):
     """Body of ``POST /api/v1/half-car/random-response`` (rear input delayed by L/V)."""
+
+    PRESET_MODEL = "half_car"
 
     model_config = ConfigDict(
         json_schema_extra={

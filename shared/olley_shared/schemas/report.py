@@ -11,6 +11,7 @@ from typing import Any, Final, Literal, Self, get_args
 
 from pydantic import ConfigDict, Field, field_validator, model_validator
 
+from olley_shared.schemas.car_input import CarRequest
 from olley_shared.schemas.comfort import Iso2631BoundariesResponse, JanewayResponse
 from olley_shared.schemas.common import ApiModel, FrequencyGrid, quantity
 from olley_shared.schemas.full_car import (
@@ -226,9 +227,11 @@ class ReportRandom(RandomBand):
     include_psd: bool = Field(default=True, description="Also return the PSD curves.")
 
 
-class ReportFullCar(ApiModel):
+class ReportFullCar(CarRequest):
     """The full car of a report: its own vehicle, and what only it has (the tracks a
     road is under, the coherence of two random tracks, a seat off the centre line)."""
+
+    PRESET_MODEL = "full_car"
 
     vehicle: FullCarVehicle = Field(
         description="The full car, per wheel. The half-car sections are those of the report's "
@@ -263,12 +266,14 @@ def _half_car_sections() -> list[ReportSection]:
     return list(HALF_CAR_SECTIONS)
 
 
-class HalfCarReportRequest(FrequencyGrid):
+class HalfCarReportRequest(CarRequest, FrequencyGrid):
     """Body of ``POST /api/v1/half-car/report``: one design, and which parts of its picture.
 
     The frequency grid (``f_min_hz`` … ``spacing``) is that of the quarter-car, wheelbase and
     half-car curves.
     """
+
+    PRESET_MODEL = "half_car"
 
     model_config = ConfigDict(
         json_schema_extra={

@@ -24,6 +24,7 @@ from pydantic import (
 from pydantic.config import JsonDict
 from pydantic.fields import FieldInfo
 
+from olley_shared.schemas.car_input import CarRequest
 from olley_shared.schemas.common import ApiModel, quantity
 from olley_shared.schemas.half_car import LECTURE_HALF_CAR, Axle, HalfCarVehicle
 from olley_shared.schemas.quarter_car import LECTURE_QUARTER_CAR, QuarterCarVehicle
@@ -246,8 +247,10 @@ _QUARTER_EXAMPLE: JsonDict = {
 }
 
 
-class QuarterCarSweepRequest(_SweepBase):
+class QuarterCarSweepRequest(CarRequest, _SweepBase):
     """Body of ``POST /api/v1/quarter-car/sweep``."""
+
+    PRESET_MODEL = "quarter_car"
 
     model_config = ConfigDict(json_schema_extra={"examples": [_QUARTER_EXAMPLE]})
 
@@ -268,8 +271,10 @@ class QuarterCarSweepRequest(_SweepBase):
     )
 
 
-class HalfCarSweepRequest(_SweepBase):
+class HalfCarSweepRequest(CarRequest, _SweepBase):
     """Body of ``POST /api/v1/half-car/sweep``."""
+
+    PRESET_MODEL = "half_car"
 
     model_config = ConfigDict(
         json_schema_extra={

@@ -31,6 +31,7 @@ import numpy as np
 from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
+from olley_shared.schemas.car_input import CarRequest
 from olley_shared.schemas.common import bounds_text
 from pydantic import BaseModel, ValidationError
 from pydantic.fields import FieldInfo
@@ -240,7 +241,12 @@ def describe(error: dict[str, Any], model: Any, body: Any = None) -> str:
         return f"{where}: must be {bounds}{got}"
     if kind == "missing":
         description = info.description if info is not None and info.description else ""
-        return f"{where}: is required" + (f" ({description})" if description else "")
+        alternative = (
+            '; or give "preset", the key of a car of GET /api/v1/presets'
+            if tuple(loc)[-1:] == ("vehicle",)
+            else ""
+        )
+        return f"{where}: is required" + (f" ({description})" if description else "") + alternative
     if kind in _TYPE_ERRORS:
         what = "an integer" if kind.startswith("int") else "a finite number"
         return f"{where}: must be {what}{in_unit}" + (f", {bounds}" if bounds else "") + got
@@ -302,11 +308,35 @@ def error_item(error: dict[str, Any], message: str) -> dict[str, Any]:
     return item
 
 
+def _legacy_loc(model: Any, body: Any) -> Any:
+    """For a body in the deprecated shape (the car's fields at the top level, which the model
+    moves into ``vehicle``), the function that gives an error the location the client wrote:
+    ``body.sprung_mass_kg``, not ``body.vehicle.sprung_mass_kg``; else None."""
+    if not (isclass(model) and issubclass(model, CarRequest) and model.LEGACY_FIELDS):
+        return None
+    if not isinstance(body, dict) or "vehicle" in body or not model.LEGACY_FIELDS & set(body):
+        return None
+
+    def loc(where: Sequence[str | int]) -> tuple[str | int, ...]:
+        where = tuple(where)
+        return (where[0], *where[2:]) if where[:2] == ("body", "vehicle") else where
+
+    return loc
+
+
 def error_response(
     errors: Sequence[dict[str, Any]], model: Any, status_code: int = 422, body: Any = None
 ) -> JSONResponse:
     """The :class:`~olley_shared.schemas.common.ErrorResponse` of these pydantic-like errors."""
     messages = [describe(error, model, body) for error in errors]
+    legacy = _legacy_loc(model, body)
+    if legacy is not None:
+        renamed = [{**error, "loc": legacy(error["loc"])} for error in errors]
+        messages = [
+            m.replace(loc_text(e["loc"]), loc_text(r["loc"]), 1)
+            for m, e, r in zip(messages, errors, renamed, strict=True)
+        ]
+        errors = renamed
     return JSONResponse(
         status_code=status_code,
         content={

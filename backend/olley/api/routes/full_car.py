@@ -15,7 +15,7 @@ from olley_shared.schemas.full_car import (
     FullCarRandomResponse,
     FullCarSimulationRequest,
     FullCarSimulationResponse,
-    FullCarVehicle,
+    FullCarVehicleRequest,
 )
 from pydantic import BaseModel
 
@@ -33,7 +33,10 @@ from olley.api.services import full_car
 
 router = APIRouter(prefix="/full-car", tags=["full car"])
 
-_EXAMPLES = {"sedan": {"summary": "A compact sedan, per wheel", "value": LECTURE_FULL_CAR}}
+_EXAMPLES = {
+    "sedan": {"summary": "A compact sedan, per wheel", "value": {"vehicle": LECTURE_FULL_CAR}},
+    "preset": {"summary": "The typical SUV, by its preset key", "value": {"preset": "suv"}},
+}
 
 
 def _examples(model: type[BaseModel], name: str) -> dict[str, Any]:
@@ -49,7 +52,7 @@ def _examples(model: type[BaseModel], name: str) -> dict[str, Any]:
     responses=ERROR_RESPONSES,
     summary="The seven modes, the roll frequency, the roll-stiffness split, Olley's rules",
 )
-def modes(body: Annotated[FullCarVehicle, Body(openapi_examples=_EXAMPLES)]) -> Response:
+def modes(body: Annotated[FullCarVehicleRequest, Body(openapi_examples=_EXAMPLES)]) -> Response:
     """Bounce, pitch, roll and the in-phase and anti-phase wheel hops of each axle (damped and
     undamped frequencies, damping ratios, shapes); the roll frequency from the springs, tracks,
     bars and roll inertia; the front's share of the roll stiffness (k t²/2 + K_arb per axle);
@@ -63,7 +66,9 @@ def modes(body: Annotated[FullCarVehicle, Body(openapi_examples=_EXAMPLES)]) -> 
     responses=ERROR_RESPONSES,
     summary="The half car of a full car, and each corner's quarter car",
 )
-def equivalents(body: Annotated[FullCarVehicle, Body(openapi_examples=_EXAMPLES)]) -> Response:
+def equivalents(
+    body: Annotated[FullCarVehicleRequest, Body(openapi_examples=_EXAMPLES)],
+) -> Response:
     """The half car (both wheels of each axle: per-wheel values doubled), which the full car
     equals on identical left and right roads; each corner's quarter car (its static share of the
     body on its wheel)."""

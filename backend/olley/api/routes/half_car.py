@@ -20,7 +20,7 @@ from olley_shared.schemas.half_car import (
     HalfCarModesResponse,
     HalfCarSimulationRequest,
     HalfCarSimulationResponse,
-    HalfCarVehicle,
+    HalfCarVehicleRequest,
 )
 from olley_shared.schemas.random_response import HalfCarRandomRequest, HalfCarRandomResponse
 from olley_shared.schemas.report import HalfCarReport, HalfCarReportRequest
@@ -41,13 +41,17 @@ router = APIRouter(prefix="/half-car", tags=["half car"])
 )
 def modes(
     body: Annotated[
-        HalfCarVehicle,
+        HalfCarVehicleRequest,
         Body(
             openapi_examples={
                 "lecture": {
                     "summary": "Lecture pitch-bounce car completed into a half car",
-                    "value": LECTURE_HALF_CAR,
-                }
+                    "value": {"vehicle": LECTURE_HALF_CAR},
+                },
+                "preset": {
+                    "summary": "The same car by its preset key",
+                    "value": {"preset": "lecture-half-car"},
+                },
             }
         ),
     ],
@@ -65,12 +69,12 @@ def modes(
 )
 def equivalents(
     body: Annotated[
-        HalfCarVehicle,
+        HalfCarVehicleRequest,
         Body(
             openapi_examples={
                 "lecture": {
                     "summary": "Lecture half car: ride rates 35 and 38 kN/m",
-                    "value": LECTURE_HALF_CAR,
+                    "value": {"vehicle": LECTURE_HALF_CAR},
                 }
             }
         ),

@@ -30,11 +30,15 @@ def modes(
             openapi_examples={
                 "lecture": {
                     "summary": "Lecture example: 0.89 Hz and 1.04 Hz, l0 −2.095 m and +0.844 m",
-                    "value": LECTURE_PITCH_BOUNCE,
+                    "value": {"vehicle": LECTURE_PITCH_BOUNCE},
                 },
                 "lecture-with-roll": {
                     "summary": "Lecture example with a 1.0 Hz roll frequency (rule 4 assessed)",
-                    "value": {**LECTURE_PITCH_BOUNCE, "roll_frequency_hz": 1.0},
+                    "value": {"vehicle": LECTURE_PITCH_BOUNCE, "roll_frequency_hz": 1.0},
+                },
+                "preset": {
+                    "summary": "The sedan preset's pitch-bounce model, by its key",
+                    "value": {"preset": "sedan", "roll_frequency_hz": 1.2},
                 },
             }
         ),

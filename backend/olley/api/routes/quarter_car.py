@@ -12,10 +12,10 @@ from olley_shared.schemas.quarter_car import (
     LECTURE_QUARTER_CAR,
     QuarterCarFrequencyRequest,
     QuarterCarFrequencyResponse,
+    QuarterCarModesRequest,
     QuarterCarModesResponse,
     QuarterCarParameterStudyRequest,
     QuarterCarParameterStudyResponse,
-    QuarterCarVehicle,
 )
 from olley_shared.schemas.random_response import QuarterCarRandomRequest, QuarterCarRandomResponse
 
@@ -42,12 +42,12 @@ _LECTURE_DAMPED = {**LECTURE_QUARTER_CAR, "damping_n_s_per_m": 7580.0}
 )
 def modes(
     body: Annotated[
-        QuarterCarVehicle,
+        QuarterCarModesRequest,
         Body(
             openapi_examples={
                 "lecture": {
                     "summary": "Lecture example: 1.044 Hz body, 10.53 Hz wheel hop",
-                    "value": LECTURE_QUARTER_CAR,
+                    "value": {"vehicle": LECTURE_QUARTER_CAR},
                 },
                 "lecture-damped": {
                     "summary": "Lecture example with ζ ≈ 0.3 damping",

@@ -20,6 +20,7 @@ from olley_shared.schemas.full_car import (
     FullCarRandomResponse,
     FullCarSimulationRequest,
     FullCarVehicle,
+    FullCarVehicleRequest,
 )
 from olley_shared.schemas.half_car import Axle, HalfCarVehicle
 from olley_shared.schemas.pitch_bounce import OlleyRuleOut
@@ -50,9 +51,9 @@ def vehicle(body: FullCarVehicle) -> core.FullCar:
     )
 
 
-def modes(body: FullCarVehicle) -> FullCarModesResponse:
+def modes(body: FullCarVehicleRequest) -> FullCarModesResponse:
     """``POST /full-car/modes``."""
-    return modes_of(vehicle(body))
+    return modes_of(vehicle(body.vehicle))
 
 
 def modes_of(car: core.FullCar) -> FullCarModesResponse:
@@ -88,9 +89,9 @@ def modes_of(car: core.FullCar) -> FullCarModesResponse:
     )
 
 
-def equivalents(body: FullCarVehicle) -> FullCarEquivalentsResponse:
+def equivalents(body: FullCarVehicleRequest) -> FullCarEquivalentsResponse:
     """``POST /full-car/equivalents``."""
-    result = core.full_car_equivalents(vehicle(body))
+    result = core.full_car_equivalents(vehicle(body.vehicle))
     half = result.half_car
 
     def axle(a: object) -> Axle:

@@ -15,7 +15,7 @@ from olley_shared.schemas.half_car import (
     HalfCarModesResponse,
     HalfCarSimulationRequest,
     HalfCarSimulationResponse,
-    HalfCarVehicle,
+    HalfCarVehicleRequest,
 )
 from olley_shared.schemas.random_response import (
     HalfCarRandomRequest,
@@ -39,18 +39,18 @@ from olley.physics.roads import ImpulsiveStepError, excitation_frequency_hz
 from olley.physics.simulation import simulate_half_car
 
 
-def modes(body: HalfCarVehicle) -> HalfCarModesResponse:
+def modes(body: HalfCarVehicleRequest) -> HalfCarModesResponse:
     """``POST /half-car/modes``."""
-    return modes_of(convert.half_car(body))
+    return modes_of(convert.half_car(body.vehicle))
 
 
 def modes_of(car: HalfCar) -> HalfCarModesResponse:
     return convert.half_car_modes(half_car_modes(car))
 
 
-def equivalents(body: HalfCarVehicle) -> HalfCarEquivalentsResponse:
+def equivalents(body: HalfCarVehicleRequest) -> HalfCarEquivalentsResponse:
     """``POST /half-car/equivalents``."""
-    return convert.half_car_equivalents(half_car_equivalents(convert.half_car(body)))
+    return convert.half_car_equivalents(half_car_equivalents(convert.half_car(body.vehicle)))
 
 
 def equivalents_of(car: HalfCar) -> HalfCarEquivalents:

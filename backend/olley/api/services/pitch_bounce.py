@@ -14,7 +14,7 @@ from olley.physics.wheelbase import wheelbase_filter
 
 def modes(body: PitchBounceModesRequest) -> PitchBounceModesResponse:
     """``POST /pitch-bounce/modes``: the modes, Olley's rules and the numbers of rule 1."""
-    return modes_of(convert.pitch_bounce_vehicle(body), body.roll_frequency_hz)
+    return modes_of(convert.pitch_bounce_vehicle(body.vehicle), body.roll_frequency_hz)
 
 
 def modes_of(

@@ -8,6 +8,9 @@ the physics core's objects; this module only converts each one to
 
 from __future__ import annotations
 
+from typing import Any, cast
+
+from olley_shared.schemas.car_input import PresetModel, register_preset_resolver
 from olley_shared.schemas.presets import Preset
 
 from olley import vehicles
@@ -18,6 +21,8 @@ def preset_of(item: vehicles.Preset) -> Preset:
     """The schema's preset of the core's: every model converted, the sources in their order."""
     return Preset(
         key=item.key,
+        aliases=list(item.aliases),
+        models=cast(list[PresetModel], list(item.models)),
         name=item.name,
         description=item.description,
         quarter_car=convert.quarter_car_vehicle(item.quarter_car),
@@ -34,8 +39,30 @@ PRESETS: tuple[Preset, ...] = tuple(preset_of(item) for item in vehicles.PRESETS
 
 
 def preset(key: str) -> Preset:
-    """The preset with this ``key`` (e.g. ``"sedan"``); raises KeyError for an unknown key."""
+    """The preset with this key or alias (e.g. ``"sedan"``); raises KeyError for another."""
     for item in PRESETS:
-        if item.key == key:
+        if key == item.key or key in item.aliases:
             return item
     raise KeyError(key)
+
+
+def _names(item: Preset) -> str:
+    return item.key + (f" (or {', '.join(item.aliases)})" if item.aliases else "")
+
+
+def car_of(key: str, model: PresetModel) -> dict[str, Any]:
+    """The car of a model of the preset with this key or alias, as the request's ``vehicle``;
+    ValueError that lists the keys, or the models the preset has (a 422 naming ``preset``)."""
+    try:
+        found = preset(key)
+    except KeyError:
+        keys = "; ".join(_names(item) for item in PRESETS)
+        raise ValueError(f"preset {key!r} is not a preset; the presets are: {keys}") from None
+    car = getattr(found, model)
+    if car is None:
+        raise ValueError(f"preset {key!r} has no {model} model; it has {', '.join(found.models)}")
+    data: dict[str, Any] = car.model_dump()
+    return data
+
+
+register_preset_resolver(car_of)

@@ -10,10 +10,10 @@ from olley_shared.schemas.comfort import ComfortWords
 from olley_shared.schemas.quarter_car import (
     QuarterCarFrequencyRequest,
     QuarterCarFrequencyResponse,
+    QuarterCarModesRequest,
     QuarterCarModesResponse,
     QuarterCarParameterStudyRequest,
     QuarterCarParameterStudyResponse,
-    QuarterCarVehicle,
 )
 from olley_shared.schemas.random_response import QuarterCarRandomRequest, QuarterCarRandomResponse
 
@@ -30,9 +30,9 @@ from olley.physics.quarter_car import (
 )
 
 
-def modes(body: QuarterCarVehicle) -> QuarterCarModesResponse:
+def modes(body: QuarterCarModesRequest) -> QuarterCarModesResponse:
     """``POST /quarter-car/modes``."""
-    return modes_of(convert.quarter_car(body))
+    return modes_of(convert.quarter_car(body.vehicle))
 
 
 def modes_of(car: QuarterCar) -> QuarterCarModesResponse:

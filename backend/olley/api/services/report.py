@@ -94,7 +94,7 @@ def pitch_bounce_request(
 ) -> PitchBounceModesRequest:
     """The ``/pitch-bounce/modes`` of the pitch-bounce equivalent, with the roll frequency."""
     return PitchBounceModesRequest(
-        **eq.pitch_bounce.model_dump(), roll_frequency_hz=body.roll_frequency_hz
+        vehicle=eq.pitch_bounce, roll_frequency_hz=body.roll_frequency_hz
     )
 
 

@@ -1,5 +1,5 @@
 """Time-domain half car: the response to the continuous road against solve_ivp (whatever the
-time step, issue 10), against scipy.signal.lsim on a profile, steady states, the extremes and
+time step), against scipy.signal.lsim on a profile, steady states, the extremes and
 lift-off between the samples, and the sine response against the frequency response."""
 
 from __future__ import annotations
@@ -29,11 +29,8 @@ from olley.physics.roads import (
     Step,
     road_elevation_m,
 )
-from olley.physics.simulation import (
-    HalfCarSimulation,
-    _propagate,
-    simulate_half_car,
-)
+from olley.physics.simulation import HalfCarSimulation, simulate_half_car
+from olley.physics.simulation.stepping import propagate
 from olley_shared.vocabulary import MAX_SIMULATION_SAMPLES, STEP_RISE_LENGTH_M
 from scipy.integrate import solve_ivp
 
@@ -177,7 +174,7 @@ CASES: dict[str, tuple[Road, float, float, float]] = {
 @pytest.mark.parametrize("time_step", [0.005, 0.02])
 @pytest.mark.parametrize("case", sorted(CASES))
 def test_agrees_with_solve_ivp_on_the_continuous_road(case: str, time_step: float) -> None:
-    # Issue 10, defect 1: whatever the time step, the values at t_k are those of the continuous
+    # Whatever the time step, the values at t_k are those of the continuous
     # road (a sampled profile: linear between its own samples). DOP853 at rtol 1e-12 is
     # accurate to ~1e-10 of each signal's peak, so 1e-6 of the peak checks with margin.
     road, speed, duration, start = CASES[case]
@@ -192,7 +189,7 @@ def test_agrees_with_solve_ivp_on_the_continuous_road(case: str, time_step: floa
 
 
 def test_a_bump_shorter_than_a_time_step_still_moves_the_car() -> None:
-    # Issue 10: a 5 cm × 0.1 m bump at 50 m/s lasts 2 ms; sampled every 5 ms and joined
+    # A 5 cm × 0.1 m bump at 50 m/s lasts 2 ms; sampled every 5 ms and joined
     # linearly it vanished (every output 0). On the continuous road the front wheel rises about
     # 2 mm; every sample within 1 % of the peak, and the extremes too.
     road = CosineBump(height_m=0.05, length_m=0.1, start_m=2.0)
@@ -211,7 +208,7 @@ def test_a_bump_shorter_than_a_time_step_still_moves_the_car() -> None:
 
 
 def test_a_sine_that_the_samples_hide_still_drives_the_car() -> None:
-    # Issue 10: λ = 0.5 m at 50 m/s is 100 Hz, and sampling at 200 Hz hits its zeros: the
+    # λ = 0.5 m at 50 m/s is 100 Hz, and sampling at 200 Hz hits its zeros: the
     # sampled road was 0, so was the response. The car's wheels do feel it.
     road = Sine(amplitude_m=0.002, wavelength_m=0.5)
     sim = simulate_half_car(CAR, road, 50.0, 0.3, 0.005)
@@ -250,7 +247,7 @@ def test_the_answer_does_not_depend_on_the_time_step(case: str) -> None:
 
 @pytest.mark.slow
 def test_a_step_has_a_finite_tire_force_peak_whatever_the_time_step() -> None:
-    # Issue 10, defect 2: with tire damping, a zero-length step's road velocity is an impulse
+    # With tire damping, a zero-length step's road velocity is an impulse
     # (the peak grew with 1/h: 18.6, 24.9, 32.5 kN at 5, 1, 0.5 ms). A step rises over a
     # tire's contact length, so c_t ż0 = c_t h V/ℓ_r is finite: the extreme, from a fine
     # reference, within 1 % at every h.
@@ -410,7 +407,7 @@ def test_sine_steady_state_matches_frequency_response() -> None:
     # and the same delayed by L/V at the rear: in steady state each output is
     # Re(H(ω) a e^{j(ωt − π/2)}) with H from half_car_response. Transients decay like
     # e^{−1.1 t} (slowest mode), ~3e-7 after 14 s; the road is integrated as the sine itself
-    # (issue 10), so amplitude and phase agree to 1e-5.
+    # exactly, so amplitude and phase agree to 1e-5.
     amplitude, wavelength, speed = 0.01, 15.0, 19.5  # 1.3 Hz, near the body modes
     omega = 2 * np.pi * speed / wavelength
     sim = simulate_half_car(CAR, Sine(amplitude, wavelength), speed, 20.0)
@@ -491,5 +488,5 @@ def test_blocked_recursion_equals_plain_loop(steps: int) -> None:
     for k in range(steps):
         x = phi @ x + forced[k]
         expected[k] = x
-    got = _propagate(phi, x0, forced)
+    got = propagate(phi, x0, forced)
     np.testing.assert_allclose(got, expected, rtol=0, atol=1e-13 * np.max(np.abs(expected)))

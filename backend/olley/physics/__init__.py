@@ -15,7 +15,8 @@ olley_rules         Olley's four rules, and the ride frequencies behind rule 1
 wheelbase           wheelbase filtering (Gillespie Fig 5.29)
 half_car            4-dof half car: modes, frequency responses with the wheelbase delay
 roads               deterministic road inputs (bump, pothole, step, sine, samples)
-simulation          exact time-domain response of the half car over the continuous road
+simulation          exact time-domain response of the half and full car over the continuous road
+                    (package: entry points, engine, stepping, road inputs, extremes)
 road_psd            road PSDs, ISO 8608 classes, profile synthesis and classification
 tire_nonuniformity  imbalance, radial force harmonics from runout, critical speeds
 comfort             Janeway, ISO 2631-1 Wk/Wd, a_w, VDV, ISO 2631 (1978), absorbed power

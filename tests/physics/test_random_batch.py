@@ -30,7 +30,6 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from numpy.typing import ArrayLike, NDArray
-from olley.physics import random_response
 from olley.physics.comfort import (
     absorbed_power_gain_w_per_m2_s4,
     covered_third_octaves,
@@ -41,6 +40,7 @@ from olley.physics.quarter_car import QuarterCar
 from olley.physics.random_response import (
     CHUNK_DESIGNS,
     UndampedModeError,
+    band_integrals,
     half_car_random_figures,
     half_car_random_response,
     quarter_car_random_figures,
@@ -739,7 +739,7 @@ def test_half_car_results_do_not_depend_on_chunking(monkeypatch: pytest.MonkeyPa
             for i in range(0, n, 5)
         ]
         with monkeypatch.context() as patch:
-            patch.setattr(random_response, "CHUNK_DESIGNS", 16)
+            patch.setattr(band_integrals, "CHUNK_DESIGNS", 16)
             whole = half_car_random_figures(arrays, road, speeds, 0.2, third_octave_hz=bands)
         for name in (*HALF_NAMES, "third_octave_mean_square"):
             joined = np.concatenate([value_of(group, name) for group in groups])

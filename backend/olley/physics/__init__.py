@@ -23,5 +23,6 @@ comfort             Janeway, ISO 2631-1 Wk/Wd, a_w, VDV, ISO 2631 (1978), absorb
 spectral            exact band integrals of rational spectra (pole–residue form), batched
 full_car            7-dof full car: roll from springs, tracks and anti-roll bars; modes, responses
 random_response     quarter and half car on a road PSD, one or many designs; ride-limiting speed
+                    (package: per model, the ride-limiting speed, the band integrals)
 sweeps              design grids, the comfort–road-holding Pareto front, the best design, optimum
 """

@@ -65,6 +65,17 @@ from olley.physics.half_car import (
 )
 from olley.physics.olley_rules import OlleyRule, olley_rules
 from olley.physics.quarter_car import QuarterCar
+from olley.physics.random_response.band_integrals import (
+    RoadSegment,
+    mean_squares,
+    quadrature_antiderivative,
+    road_segments,
+)
+from olley.physics.random_response.common import (
+    lift_off_probabilities,
+    refuse_undamped,
+    spatial_band,
+)
 from olley.physics.road_psd import DEFAULT_BAND_CYCLES_PER_M, RoadPsd
 from olley.physics.spectral import PoleResidue
 
@@ -810,7 +821,6 @@ def full_car_random_response(
     Newland ch. 7 (responses to several correlated inputs); Dodds & Robson (1973); Cebon (1999)
     §3.3; Wong §7.2 and Fig 7.3; ISO 2631-1 Annex A.
     """
-    from olley.physics import random_response as rr
     from olley.physics.comfort import FEET_PER_METRE, absorbed_power_zpk, weighting_zpk
     from olley.physics.spectral import state_space_pole_residue, weighted
 
@@ -848,15 +858,15 @@ def full_car_random_response(
         (d[:, :4] @ combos)[None],
         (d[:, 4:] @ combos)[None],
     )
-    rr._refuse_undamped(g.poles)
+    refuse_undamped(g.poles)
     filters = [weighting_zpk("Wk"), absorbed_power_zpk()]
     parts = [weighted(g[:, i], 0, filters) for i in range(4)]
     parts = [parts[0], *(replace(p, poles=parts[0].poles, cache=parts[0].cache) for p in parts[1:])]
     speed = np.array([float(speed_m_s)])
     tau = np.array([car.wheelbase_m / speed_m_s])
-    segments = rr._segments(road, speed, rr._band(band_cycles_per_m))
+    segments = road_segments(road, speed, spatial_band(band_cycles_per_m))
     if coherence == "identical":
-        mean_square = rr._mean_squares(parts[0], parts[1], tau, segments, None)[0][0]
+        mean_square = mean_squares(parts[0], parts[1], tau, segments, None)[0][0]
     else:
         track = (car.front_track_m + car.rear_track_m) / 2.0
         mean_square = np.zeros(parts[0].direct.shape[1])
@@ -867,7 +877,7 @@ def full_car_random_response(
     rms = np.sqrt(np.maximum(mean_square, 0.0))
     static = static_corner_loads_n(car)
     loads = rms[7:11]
-    lift = rr._lift_off(loads, static)
+    lift = lift_off_probabilities(loads, static)
 
     def four(values: FloatArray) -> tuple[float, float, float, float]:
         return (float(values[0]), float(values[1]), float(values[2]), float(values[3]))
@@ -900,9 +910,7 @@ def _two_track_mean_squares(
     The opposite-road part needs it even with γ = 0: its front and rear halves do not vanish at
     ω = 0 apart (a static twist of one axle loads the tires of a four-wheeled car), only their
     delayed sum does, so |H_a|²/ω² has no partial fractions of rational functions alone."""
-    from olley.physics import random_response as rr
-
-    seg: rr._Segment = segment  # type: ignore[assignment]
+    seg: RoadSegment = segment  # type: ignore[assignment]
     front_s, rear_s, front_a, rear_a = parts
     delay = tau[:, None]
 
@@ -924,7 +932,7 @@ def _two_track_mean_squares(
         return value
 
     points = np.column_stack([seg.low_rad_s, seg.high_rad_s])
-    cumulative = rr._quadrature_antiderivative(
+    cumulative = quadrature_antiderivative(
         integrand, front_s.poles, seg.low_rad_s, seg.high_rad_s, points
     )
     result: FloatArray = (seg.coefficient[:, None] * (cumulative[..., 1] - cumulative[..., 0]))[0]

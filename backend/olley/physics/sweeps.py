@@ -38,7 +38,8 @@ from scipy import optimize
 
 from olley.physics.half_car import HALF_CAR_FIELDS
 from olley.physics.quarter_car import QUARTER_CAR_FIELDS
-from olley.physics.random_response import half_car_random_figures, quarter_car_random_figures
+from olley.physics.random_response.half_car_random import half_car_random_figures
+from olley.physics.random_response.quarter_car_random import quarter_car_random_figures
 from olley.physics.road_psd import (
     DEFAULT_BAND_CYCLES_PER_M,
     ISO8608_CLASSES,

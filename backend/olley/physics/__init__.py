@@ -22,6 +22,7 @@ tire_nonuniformity  imbalance, radial force harmonics from runout, critical spee
 comfort             Janeway, ISO 2631-1 Wk/Wd, a_w, VDV, ISO 2631 (1978), absorbed power
 spectral            exact band integrals of rational spectra (pole–residue form), batched
 full_car            7-dof full car: roll from springs, tracks and anti-roll bars; modes, responses
+                    (package: model, modes, frequency response, random road on two tracks)
 random_response     quarter and half car on a road PSD, one or many designs; ride-limiting speed
                     (package: per model, the ride-limiting speed, the band integrals)
 sweeps              design grids, the comfort–road-holding Pareto front, the best design, optimum

@@ -13,7 +13,7 @@ from olley_shared.vocabulary import (
     Tracks,
 )
 
-from olley.physics.full_car import (
+from olley.physics.full_car.model import (
     FullCar,
     FullCarMatrices,
     corner_outputs,

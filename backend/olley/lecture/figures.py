@@ -36,7 +36,8 @@ from olley.lecture.vehicles import (
 )
 from olley.physics import comfort, road_psd, sdof, tire_nonuniformity, wheelbase
 from olley.physics.grid import frequency_grid
-from olley.physics.half_car import HalfCar, half_car_modes
+from olley.physics.half_car.model import HalfCar
+from olley.physics.half_car.modes import half_car_modes
 from olley.physics.pitch_bounce import pitch_bounce_modes
 from olley.physics.quarter_car import (
     QuarterCar,
@@ -47,7 +48,7 @@ from olley.physics.quarter_car import (
     quarter_car_response,
 )
 from olley.physics.roads import CosineBump
-from olley.physics.simulation import simulate_half_car
+from olley.physics.simulation.half_car_simulation import simulate_half_car
 
 FloatArray = NDArray[np.float64]
 Cell = float | int | str

@@ -22,7 +22,7 @@ from olley_shared.schemas.pitch_bounce import PitchBounceVehicle as PitchBounceS
 from olley_shared.schemas.quarter_car import LECTURE_QUARTER_CAR, QuarterCarVehicle
 
 from olley.api import convert
-from olley.physics.half_car import HalfCar
+from olley.physics.half_car.model import HalfCar
 from olley.physics.pitch_bounce import PitchBounceVehicle
 from olley.physics.quarter_car import QuarterCar
 from olley.physics.sdof import damping_for_ratio_n_s_per_m

@@ -14,6 +14,7 @@ pitch_bounce        2-dof pitch-bounce model (Wong Fig 7.7), oscillation centres
 olley_rules         Olley's four rules, and the ride frequencies behind rule 1
 wheelbase           wheelbase filtering (Gillespie Fig 5.29)
 half_car            4-dof half car: modes, frequency responses with the wheelbase delay
+                    (package: model, equivalents, modes, frequency response)
 roads               deterministic road inputs (bump, pothole, step, sine, samples)
 simulation          exact time-domain response of the half and full car over the continuous road
                     (package: entry points, engine, stepping, road inputs, extremes)

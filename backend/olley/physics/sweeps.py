@@ -36,7 +36,7 @@ from olley_shared.vocabulary import (
 )
 from scipy import optimize
 
-from olley.physics.half_car import HALF_CAR_FIELDS
+from olley.physics.half_car.model import HALF_CAR_FIELDS
 from olley.physics.quarter_car import QUARTER_CAR_FIELDS
 from olley.physics.random_response.half_car_random import half_car_random_figures
 from olley.physics.random_response.quarter_car_random import quarter_car_random_figures

@@ -22,9 +22,7 @@ from olley.physics._checks import (
     store_floats,
 )
 from olley.physics.constants import GRAVITY_M_S2
-from olley.physics.half_car import (
-    check_suspension_fields,
-)
+from olley.physics.half_car.model import check_suspension_fields
 
 ComplexArray = NDArray[np.complex128]
 FloatArray = NDArray[np.float64]

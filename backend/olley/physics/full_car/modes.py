@@ -27,12 +27,9 @@ from olley.physics.full_car.model import (
     full_car_state_space,
     roll_stiffness_n_m_per_rad,
 )
-from olley.physics.half_car import (
-    Axle,
-    HalfCar,
-    _pair_eigenvalues,
-    pitch_bounce_equivalent,
-)
+from olley.physics.half_car.equivalents import pitch_bounce_equivalent
+from olley.physics.half_car.model import Axle, HalfCar
+from olley.physics.half_car.modes import pair_eigenvalues
 from olley.physics.olley_rules import OlleyRule, olley_rules
 from olley.physics.quarter_car import QuarterCar
 
@@ -161,7 +158,7 @@ def full_car_modes(car: FullCar) -> FullCarModes:
     eigenvalues, eigenvectors = scipy.linalg.eig(a)
     projection = np.abs(vectors.T @ mats.mass @ eigenvectors[:7, :]).T ** 2
     projection /= projection.sum(axis=1, keepdims=True)
-    pairs = _pair_eigenvalues(eigenvalues, projection)
+    pairs = pair_eigenvalues(eigenvalues, projection)
     names = _characters(car, vectors, mats.mass)
     modes = []
     for j in range(7):

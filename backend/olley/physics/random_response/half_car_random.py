@@ -22,14 +22,14 @@ from olley.physics.comfort import (
     weighting_zpk,
     with_band_mean_squares,
 )
-from olley.physics.half_car import (
+from olley.physics.half_car.model import (
     HALF_CAR_FIELDS,
     HalfCar,
     half_car_arrays,
-    half_car_response,
     half_car_state_space_batch,
     static_axle_loads_batch_n,
 )
+from olley.physics.half_car.response import half_car_response
 from olley.physics.random_response.band_integrals import in_chunks, mean_squares, road_segments
 from olley.physics.random_response.common import (
     DEFAULT_POINTS,

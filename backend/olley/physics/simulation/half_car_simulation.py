@@ -9,7 +9,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from olley.physics.half_car import (
+from olley.physics.half_car.model import (
     HalfCar,
     half_car_matrices,
     half_car_state_space,

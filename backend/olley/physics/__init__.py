@@ -21,6 +21,7 @@ simulation          exact time-domain response of the half and full car over the
 road_psd            road PSDs, ISO 8608 classes, profile synthesis and classification
 tire_nonuniformity  imbalance, radial force harmonics from runout, critical speeds
 comfort             Janeway, ISO 2631-1 Wk/Wd, a_w, VDV, ISO 2631 (1978), absorbed power
+                    (package: weightings, record evaluation, third-octave bands, limits)
 spectral            exact band integrals of rational spectra (pole–residue form), batched
 full_car            7-dof full car: roll from springs, tracks and anti-roll bars; modes, responses
                     (package: model, modes, frequency response, random road on two tracks)

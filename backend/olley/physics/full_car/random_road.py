@@ -17,7 +17,7 @@ from olley.physics._checks import (
     finite_result,
     positive,
 )
-from olley.physics.comfort import FEET_PER_METRE, absorbed_power_zpk, weighting_zpk
+from olley.physics.comfort.weightings import FEET_PER_METRE, absorbed_power_zpk, weighting_zpk
 from olley.physics.full_car.model import (
     FloatArray,
     FullCar,

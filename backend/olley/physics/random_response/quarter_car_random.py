@@ -12,15 +12,13 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from olley.physics._checks import finite_result
-from olley.physics.comfort import (
-    FEET_PER_METRE,
+from olley.physics.comfort.bands import (
     ThirdOctaveBands,
-    absorbed_power_zpk,
-    comfort_rating,
     covered_third_octaves,
-    weighting_zpk,
     with_band_mean_squares,
 )
+from olley.physics.comfort.limits import comfort_rating
+from olley.physics.comfort.weightings import FEET_PER_METRE, absorbed_power_zpk, weighting_zpk
 from olley.physics.constants import GRAVITY_M_S2
 from olley.physics.quarter_car import (
     QUARTER_CAR_FIELDS,

@@ -12,9 +12,7 @@ from numpy.typing import ArrayLike
 from scipy import optimize
 
 from olley.physics._checks import positive
-from olley.physics.comfort import (
-    ABSORBED_POWER_TOLERANCE_W,
-)
+from olley.physics.comfort.limits import ABSORBED_POWER_TOLERANCE_W
 from olley.physics.half_car.model import HalfCar, half_car_arrays
 from olley.physics.quarter_car import (
     QUARTER_CAR_FIELDS,

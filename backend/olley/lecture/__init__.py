@@ -39,7 +39,8 @@ import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.layout_engine import ConstrainedLayoutEngine
 
-from olley.lecture.figures import FIGURES, LectureFigure, Table
+from olley.lecture.figures.catalogue import FIGURES
+from olley.lecture.figures.common import LectureFigure, Table
 from olley.lecture.page import Entry, render_index
 from olley.lecture.worked import (
     WORKED_CSV_HEADERS,

@@ -144,6 +144,64 @@ def _rules_table(verdicts: Sequence[RuleVerdict]) -> str:
     return "<table>\n" + "\n".join(rows) + "\n</table>"
 
 
+def _document_head(contents: str) -> str:
+    """The document's head, title, introduction and contents list (``contents``: its items)."""
+    return f"""<!DOCTYPE html>
+<html lang="en">
+<head>
+<meta charset="utf-8">
+<meta name="viewport" content="width=device-width, initial-scale=1">
+<title>Olley: the lecture figures of MECA0525 "Comfort and road holding"</title>
+<style>
+{STYLE}
+</style>
+</head>
+<body>
+<h1>The lecture's figures, computed by Olley</h1>
+<p class="meta">MECA0525 “Comfort and road holding” (after J.Y. Wong, <em>Theory of Ground
+Vehicles</em>, and T.D. Gillespie, <em>Fundamentals of Vehicle Dynamics</em>). Every number on this
+page comes from Olley's physics core (<code>olley.physics</code>); each figure's data is in its CSV,
+with the unit of each column in its header. Written by <code>olley lecture</code>, Olley
+{escape(__version__)}.</p>
+
+<nav>
+<h2>Contents</h2>
+<ol>
+{contents}
+<li><a href="#worked">Worked examples</a></li>
+</ol>
+</nav>"""
+
+
+def _worked_section(
+    quarter_car: Sequence[WorkedValue],
+    pitch_bounce: Sequence[WorkedValue],
+    rules: Sequence[RuleVerdict],
+    worked_csv: str,
+    worked_json: str,
+) -> str:
+    """The worked examples: the quarter car, pitch and bounce, and Olley's rules."""
+    return f"""<section id="worked">
+<h2>Worked examples</h2>
+<p class="meta">The lecture's printed numbers beside Olley's. “Agrees” means Olley's value rounds to
+the digits the slide prints. Data: <a href="{escape(worked_csv)}">{escape(worked_csv)}</a>,
+<a href="{escape(worked_json)}">{escape(worked_json)}</a>.</p>
+
+<h3 id="worked-quarter-car">Quarter car: m_s = 1814 kg, m_us = 181 kg, k_s = 88 kN/m,
+k_tr = 704 kN/m</h3>
+{_values_table(quarter_car)}
+
+<h3 id="worked-pitch-bounce">Pitch and bounce: m_s = 2120 kg, r_y = 1.33 m, l_f = 1.267 m,
+l_r = 1.548 m, k_f = 35 kN/m, k_r = 38 kN/m</h3>
+{_values_table(pitch_bounce)}
+<p><strong>The characteristic equation, corrected.</strong>
+{escape(CHARACTERISTIC_EQUATION_NOTE)}</p>
+
+<h3 id="worked-olley">Olley's four rules on the exercise car</h3>
+{_rules_table(rules)}
+</section>"""
+
+
 def render_index(
     entries: Sequence[Entry],
     quarter_car: Sequence[WorkedValue],
@@ -176,53 +234,5 @@ def render_index(
         for e in entries
     )
     sections = "\n\n".join(_figure_section(e) for e in entries)
-    return f"""<!DOCTYPE html>
-<html lang="en">
-<head>
-<meta charset="utf-8">
-<meta name="viewport" content="width=device-width, initial-scale=1">
-<title>Olley: the lecture figures of MECA0525 "Comfort and road holding"</title>
-<style>
-{STYLE}
-</style>
-</head>
-<body>
-<h1>The lecture's figures, computed by Olley</h1>
-<p class="meta">MECA0525 “Comfort and road holding” (after J.Y. Wong, <em>Theory of Ground
-Vehicles</em>, and T.D. Gillespie, <em>Fundamentals of Vehicle Dynamics</em>). Every number on this
-page comes from Olley's physics core (<code>olley.physics</code>); each figure's data is in its CSV,
-with the unit of each column in its header. Written by <code>olley lecture</code>, Olley
-{escape(__version__)}.</p>
-
-<nav>
-<h2>Contents</h2>
-<ol>
-{contents}
-<li><a href="#worked">Worked examples</a></li>
-</ol>
-</nav>
-
-{sections}
-
-<section id="worked">
-<h2>Worked examples</h2>
-<p class="meta">The lecture's printed numbers beside Olley's. “Agrees” means Olley's value rounds to
-the digits the slide prints. Data: <a href="{escape(worked_csv)}">{escape(worked_csv)}</a>,
-<a href="{escape(worked_json)}">{escape(worked_json)}</a>.</p>
-
-<h3 id="worked-quarter-car">Quarter car: m_s = 1814 kg, m_us = 181 kg, k_s = 88 kN/m,
-k_tr = 704 kN/m</h3>
-{_values_table(quarter_car)}
-
-<h3 id="worked-pitch-bounce">Pitch and bounce: m_s = 2120 kg, r_y = 1.33 m, l_f = 1.267 m,
-l_r = 1.548 m, k_f = 35 kN/m, k_r = 38 kN/m</h3>
-{_values_table(pitch_bounce)}
-<p><strong>The characteristic equation, corrected.</strong>
-{escape(CHARACTERISTIC_EQUATION_NOTE)}</p>
-
-<h3 id="worked-olley">Olley's four rules on the exercise car</h3>
-{_rules_table(rules)}
-</section>
-</body>
-</html>
-"""
+    body = _worked_section(quarter_car, pitch_bounce, rules, worked_csv, worked_json)
+    return f"{_document_head(contents)}\n\n{sections}\n\n{body}\n</body>\n</html>\n"

@@ -25,8 +25,13 @@ from decimal import Decimal
 
 from olley.lecture.vehicles import lecture_pitch_bounce, lecture_quarter_car
 from olley.physics.olley_rules import olley_rules, ride_frequency_balance
-from olley.physics.pitch_bounce import pitch_bounce_modes
-from olley.physics.quarter_car import quarter_car_modes, undamped_frequencies_rad_s2
+from olley.physics.pitch_bounce import PitchBounceModes, pitch_bounce_modes
+from olley.physics.quarter_car import (
+    QuarterCar,
+    QuarterCarModes,
+    quarter_car_modes,
+    undamped_frequencies_rad_s2,
+)
 from olley.physics.sdof import series_rate_n_per_m
 
 CHARACTERISTIC_EQUATION_NOTE = (
@@ -107,21 +112,8 @@ def _value(
     return WorkedValue(example, quantity, symbol, unit, lecture, olley, agrees, comment)
 
 
-def quarter_car_values() -> tuple[WorkedValue, ...]:
-    """The quarter-car exercise: exact and approximate body and wheel-hop frequencies.
-
-    References
-    ----------
-    Lecture MECA0525, quarter car, "Exercise" (f_n1 = 1.04 Hz, f_n2 = 10.5 Hz), '"Exact" body
-    and wheel hop frequencies' (ρ = 1.4243e9, ω_n1² = 43.043, f_n1 = 1.0442 Hz,
-    ω_n2² = 4381.1, f_n2 = 10.534 Hz), "Approximate body and wheel hop frequencies"
-    (k* = 78 222 N/m, 1.0451 Hz, 10.528 Hz); core
-    :func:`olley.physics.quarter_car.undamped_frequencies_rad_s2`,
-    :func:`~olley.physics.quarter_car.quarter_car_modes`,
-    :func:`olley.physics.sdof.series_rate_n_per_m`.
-    """
-    car = lecture_quarter_car()
-    modes = quarter_car_modes(car)
+def _quarter_car_exact(car: QuarterCar, modes: QuarterCarModes) -> tuple[WorkedValue, ...]:
+    """The exercise's summary and its "exact" frequencies (the quartic's roots)."""
     w1_sq, w2_sq = undamped_frequencies_rad_s2(car)
     q = "quarter car"
     cancellation = (
@@ -165,6 +157,13 @@ def quarter_car_values() -> tuple[WorkedValue, ...]:
         _value(
             q, "wheel-hop frequency (exact)", "f_n2", "Hz", "10.534", modes.wheel_hop_frequency_hz
         ),
+    )
+
+
+def _quarter_car_approximate(car: QuarterCar, modes: QuarterCarModes) -> tuple[WorkedValue, ...]:
+    """The approximate frequencies: spring and tire in series, and the wheel on both rates."""
+    q = "quarter car"
+    return (
         _value(
             q,
             "spring and tire in series",
@@ -194,22 +193,27 @@ def quarter_car_values() -> tuple[WorkedValue, ...]:
     )
 
 
-def pitch_bounce_values() -> tuple[WorkedValue, ...]:
-    """The pitch-bounce exercise: D1, D2, D3, the coupled frequencies, the oscillation centres.
+def quarter_car_values() -> tuple[WorkedValue, ...]:
+    """The quarter-car exercise: exact and approximate body and wheel-hop frequencies.
 
     References
     ----------
-    Lecture MECA0525, pitch and bounce, "Exercise" (D1 = 34.43 s⁻², D2 = 6.83 m s⁻²,
-    D3 = 39.26 s⁻², ω_n1² = 31.17, f_n1 = 0.89 Hz, ω_n2² = 42.52, f_n2 = 1.04 Hz,
-    l01 = −2.09 m, l02 = +0.84 m); core :func:`olley.physics.pitch_bounce.pitch_bounce_modes`.
+    Lecture MECA0525, quarter car, "Exercise" (f_n1 = 1.04 Hz, f_n2 = 10.5 Hz), '"Exact" body
+    and wheel hop frequencies' (ρ = 1.4243e9, ω_n1² = 43.043, f_n1 = 1.0442 Hz,
+    ω_n2² = 4381.1, f_n2 = 10.534 Hz), "Approximate body and wheel hop frequencies"
+    (k* = 78 222 N/m, 1.0451 Hz, 10.528 Hz); core
+    :func:`olley.physics.quarter_car.undamped_frequencies_rad_s2`,
+    :func:`~olley.physics.quarter_car.quarter_car_modes`,
+    :func:`olley.physics.sdof.series_rate_n_per_m`.
     """
-    result = pitch_bounce_modes(lecture_pitch_bounce())
-    first, second = result.modes
+    car = lecture_quarter_car()
+    modes = quarter_car_modes(car)
+    return (*_quarter_car_exact(car, modes), *_quarter_car_approximate(car, modes))
+
+
+def _pitch_bounce_coefficients(result: PitchBounceModes) -> tuple[WorkedValue, ...]:
+    """D1, D2, D3 and the uncoupled frequencies of the pitch-bounce exercise (Wong Fig 7.7)."""
     p = "pitch-bounce"
-    l01 = first.oscillation_centre_m
-    l02 = second.oscillation_centre_m
-    if l01 is None or l02 is None:
-        raise ValueError("the exercise car is coupled: both oscillation centres are finite")
     return (
         _value(p, "(k_f + k_r)/m_s", "D1", "1/s²", "34.43", result.d1_per_s2),
         _value(p, "(k_r l_r − k_f l_f)/m_s", "D2", "m/s²", "6.83", result.d2_m_per_s2),
@@ -232,6 +236,18 @@ def pitch_bounce_values() -> tuple[WorkedValue, ...]:
             result.uncoupled_pitch_frequency_hz,
             "Not on the slide.",
         ),
+    )
+
+
+def _pitch_bounce_mode_values(result: PitchBounceModes) -> tuple[WorkedValue, ...]:
+    """The coupled modes of the pitch-bounce exercise: ω², frequencies, oscillation centres."""
+    first, second = result.modes
+    p = "pitch-bounce"
+    l01 = first.oscillation_centre_m
+    l02 = second.oscillation_centre_m
+    if l01 is None or l02 is None:
+        raise ValueError("the exercise car is coupled: both oscillation centres are finite")
+    return (
         _value(
             p,
             "first mode ω²",
@@ -283,6 +299,19 @@ def pitch_bounce_values() -> tuple[WorkedValue, ...]:
             l02,
         ),
     )
+
+
+def pitch_bounce_values() -> tuple[WorkedValue, ...]:
+    """The pitch-bounce exercise: D1, D2, D3, the coupled frequencies, the oscillation centres.
+
+    References
+    ----------
+    Lecture MECA0525, pitch and bounce, "Exercise" (D1 = 34.43 s⁻², D2 = 6.83 m s⁻²,
+    D3 = 39.26 s⁻², ω_n1² = 31.17, f_n1 = 0.89 Hz, ω_n2² = 42.52, f_n2 = 1.04 Hz,
+    l01 = −2.09 m, l02 = +0.84 m); core :func:`olley.physics.pitch_bounce.pitch_bounce_modes`.
+    """
+    result = pitch_bounce_modes(lecture_pitch_bounce())
+    return (*_pitch_bounce_coefficients(result), *_pitch_bounce_mode_values(result))
 
 
 @dataclass(frozen=True)

@@ -147,7 +147,22 @@ def _sign(value: float) -> int:
 
 
 def _rule1(balance: RideFrequencyBalance) -> OlleyRule:
-    # Rule 1, verdict and message from the same numbers (see olley_rules, Notes).
+    """Rule 1, verdict and message from the same numbers (lecture slide on Olley's rule 1).
+
+    Since f_r/f_f = √(k_r l_r/(k_f l_f)), f_r > f_f exactly when e > 0, so the second condition
+    implies the first; the comparison f_r against f_f is therefore made on the sign of e (the
+    same number as the second condition, free of the round-off of two square roots). The message
+    states both: the two frequencies and their ratio with "above", "equal to" or "below", and the
+    stiffness centre's distance and share of the wheelbase with "behind" ("at least" or "only"
+    6.5 %), "at" or "ahead of" the CG; a printed number gets more decimals when needed to agree
+    with its word (6.49999 % is "only", not 6.5 %).
+
+    The lecture's "30 % lower ride rate" assumes a 50/50 car (l_f = l_r = L/2). There
+    e/L = (k_r − k_f)/(2 (k_f + k_r)) >= 0.065 means k_r >= 1.13/0.87 k_f = 1.30 k_f: the rear
+    rate 30 % above the front, i.e. the front about 23 % lower, and f_r/f_f >= √1.30 = 1.14. With
+    another mass distribution the ratio of the rates alone says nothing: a nose-heavy car can pass
+    with a front rate higher than the rear, so the message does not compare the rates.
+    """
     f_f, f_r = balance.front_ride_frequency_hz, balance.rear_ride_frequency_hz
     offset = balance.stiffness_centre_behind_cg_m
     fraction = balance.stiffness_centre_behind_cg_fraction
@@ -208,6 +223,56 @@ def _bounce_and_pitch(modes: tuple[PitchBounceMode, PitchBounceMode]) -> tuple[f
     return bounce.frequency_hz, pitch.frequency_hz
 
 
+def _rule2(f_bounce: float, f_pitch: float) -> OlleyRule:
+    """Rule 2: the bounce frequency below 1.2 × the pitch frequency (lecture; Gillespie ch. 5)."""
+    ratio = f_bounce / f_pitch
+    return OlleyRule(
+        rule=2,
+        passed=ratio < BOUNCE_TO_PITCH_MAX_RATIO,
+        message=(
+            f"The bounce frequency ({f_bounce:.3f} Hz) is {ratio:.2f} times the pitch frequency "
+            f"({f_pitch:.3f} Hz); Olley asks for less than {BOUNCE_TO_PITCH_MAX_RATIO:.1f}."
+        ),
+    )
+
+
+def _rule3(modes: tuple[PitchBounceMode, PitchBounceMode]) -> OlleyRule:
+    """Rule 3: no coupled frequency above 1.3 Hz (lecture; Gillespie ch. 5)."""
+    highest = max(modes, key=lambda mode: mode.frequency_hz)
+    return OlleyRule(
+        rule=3,
+        passed=highest.frequency_hz <= MAX_FREQUENCY_HZ,
+        message=(
+            f"The highest frequency is {highest.frequency_hz:.3f} Hz ({highest.character}); "
+            f"Olley asks for none above {MAX_FREQUENCY_HZ:.1f} Hz."
+        ),
+    )
+
+
+def _rule4(roll_frequency_hz: float | None, f_bounce: float, f_pitch: float) -> OlleyRule:
+    """Rule 4: the roll frequency within ±20 % of the bounce and pitch frequencies (lecture;
+    not assessed without a roll frequency)."""
+    if roll_frequency_hz is None:
+        return OlleyRule(
+            rule=4,
+            passed=None,
+            message="No roll frequency was given, so rule 4 is not assessed.",
+        )
+    f_roll = float(roll_frequency_hz)
+    close = all(abs(f_roll - f) <= ROLL_TOLERANCE_FRACTION * f for f in (f_bounce, f_pitch))
+    return OlleyRule(
+        rule=4,
+        passed=close,
+        message=(
+            f"The roll frequency ({f_roll:.3f} Hz) is {(f_roll / f_bounce - 1) * 100:+.1f} % "
+            f"from the bounce frequency ({f_bounce:.3f} Hz) and "
+            f"{(f_roll / f_pitch - 1) * 100:+.1f} % from the pitch frequency "
+            f"({f_pitch:.3f} Hz); Olley asks for both within "
+            f"±{ROLL_TOLERANCE_FRACTION * 100:.0f} %."
+        ),
+    )
+
+
 def olley_rules(
     vehicle: PitchBounceVehicle, roll_frequency_hz: float | None = None
 ) -> tuple[OlleyRule, OlleyRule, OlleyRule, OlleyRule]:
@@ -238,20 +303,6 @@ def olley_rules(
     must lie at least 6.5 % of the wheelbase behind the CG: passed = (f_r > f_f) and
     (e/L >= 0.065).
 
-    Since f_r/f_f = √(k_r l_r/(k_f l_f)), f_r > f_f exactly when e > 0, so the second condition
-    implies the first; the comparison f_r against f_f is therefore made on the sign of e (the
-    same number as the second condition, free of the round-off of two square roots). The message
-    states both: the two frequencies and their ratio with "above", "equal to" or "below", and the
-    stiffness centre's distance and share of the wheelbase with "behind" ("at least" or "only"
-    6.5 %), "at" or "ahead of" the CG; a printed number gets more decimals when needed to agree
-    with its word (6.49999 % is "only", not 6.5 %).
-
-    The lecture's "30 % lower ride rate" assumes a 50/50 car (l_f = l_r = L/2). There
-    e/L = (k_r − k_f)/(2 (k_f + k_r)) >= 0.065 means k_r >= 1.13/0.87 k_f = 1.30 k_f: the rear
-    rate 30 % above the front, i.e. the front about 23 % lower, and f_r/f_f >= √1.30 = 1.14. With
-    another mass distribution the ratio of the rates alone says nothing: a nose-heavy car can pass
-    with a front rate higher than the rear, so the message does not compare the rates.
-
     Rule 2. f_bounce < 1.2 f_pitch, with the bounce-like and pitch-like coupled modes of
     :func:`olley.physics.pitch_bounce.pitch_bounce_modes`.
 
@@ -277,48 +328,10 @@ def olley_rules(
     # Rule 1: rear ride frequency above the front one, stiffness centre >= 6.5 % of L behind.
     rule1 = _rule1(ride_frequency_balance(vehicle))
 
-    # Rule 2: bounce frequency below 1.2 × pitch frequency.
     f_bounce, f_pitch = _bounce_and_pitch(result.modes)
-    ratio = f_bounce / f_pitch
-    rule2 = OlleyRule(
-        rule=2,
-        passed=ratio < BOUNCE_TO_PITCH_MAX_RATIO,
-        message=(
-            f"The bounce frequency ({f_bounce:.3f} Hz) is {ratio:.2f} times the pitch frequency "
-            f"({f_pitch:.3f} Hz); Olley asks for less than {BOUNCE_TO_PITCH_MAX_RATIO:.1f}."
-        ),
+    return (
+        rule1,
+        _rule2(f_bounce, f_pitch),
+        _rule3(result.modes),
+        _rule4(roll_frequency_hz, f_bounce, f_pitch),
     )
-
-    # Rule 3: no frequency above 1.3 Hz.
-    highest = max(result.modes, key=lambda mode: mode.frequency_hz)
-    rule3 = OlleyRule(
-        rule=3,
-        passed=highest.frequency_hz <= MAX_FREQUENCY_HZ,
-        message=(
-            f"The highest frequency is {highest.frequency_hz:.3f} Hz ({highest.character}); "
-            f"Olley asks for none above {MAX_FREQUENCY_HZ:.1f} Hz."
-        ),
-    )
-
-    # Rule 4: roll frequency close to the pitch and bounce frequencies.
-    if roll_frequency_hz is None:
-        rule4 = OlleyRule(
-            rule=4,
-            passed=None,
-            message="No roll frequency was given, so rule 4 is not assessed.",
-        )
-    else:
-        f_roll = float(roll_frequency_hz)
-        close = all(abs(f_roll - f) <= ROLL_TOLERANCE_FRACTION * f for f in (f_bounce, f_pitch))
-        rule4 = OlleyRule(
-            rule=4,
-            passed=close,
-            message=(
-                f"The roll frequency ({f_roll:.3f} Hz) is {(f_roll / f_bounce - 1) * 100:+.1f} % "
-                f"from the bounce frequency ({f_bounce:.3f} Hz) and "
-                f"{(f_roll / f_pitch - 1) * 100:+.1f} % from the pitch frequency "
-                f"({f_pitch:.3f} Hz); Olley asks for both within "
-                f"±{ROLL_TOLERANCE_FRACTION * 100:.0f} %."
-            ),
-        )
-    return rule1, rule2, rule3, rule4

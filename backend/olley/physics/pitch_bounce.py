@@ -173,6 +173,36 @@ def _characters(
     return ("bounce", "pitch") if bounce == 0 else ("pitch", "bounce")
 
 
+def _coupled_modes(
+    vehicle: PitchBounceVehicle, d1: float, d2: float, d3: float, r_y_sq: float
+) -> list[PitchBounceMode]:
+    """The two coupled modes: ω² = (D1 + D3)/2 ∓ √((D1 − D3)²/4 + D2²/r_y²) and the centres
+    l0 = D2/(ω² − D1), without cancellation (see :func:`pitch_bounce_modes`; lecture slides
+    "Characteristic equation" and "oscillation center", Wong Fig 7.7)."""
+    half_gap = 0.5 * (d3 - d1)
+    coupling_sq = d2 * d2 / r_y_sq
+    root = math.hypot(half_gap, d2 / vehicle.pitch_radius_of_gyration_m)
+    # ω² − D1 = half_gap ∓ root: the one with the sign of half_gap has no cancellation.
+    large = half_gap + math.copysign(root, half_gap)
+    small = -coupling_sq / large
+    shifts = sorted((large, small))  # ω1² − D1 < 0 < ω2² − D1
+    centres = (d2 / shifts[0], d2 / shifts[1])
+    characters = _characters(vehicle, centres)
+    # ω2² = D1 + (ω2² − D1) adds two positive numbers; ω1² from the product of the roots,
+    # D1 D3 − D2²/r_y² = k_f k_r L²/(m_s² r_y²) (Lagrange's identity, no cancellation).
+    w2_sq = d1 + shifts[1]
+    product = (
+        vehicle.front_ride_rate_n_per_m
+        * vehicle.rear_ride_rate_n_per_m
+        * (vehicle.wheelbase_m / (vehicle.sprung_mass_kg * vehicle.pitch_radius_of_gyration_m)) ** 2
+    )
+    frequencies = (math.sqrt(product / w2_sq), math.sqrt(w2_sq))
+    return [
+        PitchBounceMode(frequency / (2.0 * math.pi), centre, character)
+        for frequency, centre, character in zip(frequencies, centres, characters, strict=True)
+    ]
+
+
 @finite_result("the pitch-bounce modes")
 def pitch_bounce_modes(vehicle: PitchBounceVehicle) -> PitchBounceModes:
     """Coupled pitch and bounce frequencies and oscillation centres.
@@ -242,29 +272,7 @@ def pitch_bounce_modes(vehicle: PitchBounceVehicle) -> PitchBounceModes:
             PitchBounceMode(f_pitch, 0.0, "pitch"),
         ]
     else:
-        half_gap = 0.5 * (d3 - d1)
-        coupling_sq = d2 * d2 / r_y_sq
-        root = math.hypot(half_gap, d2 / vehicle.pitch_radius_of_gyration_m)
-        # ω² − D1 = half_gap ∓ root: the one with the sign of half_gap has no cancellation.
-        large = half_gap + math.copysign(root, half_gap)
-        small = -coupling_sq / large
-        shifts = sorted((large, small))  # ω1² − D1 < 0 < ω2² − D1
-        centres = (d2 / shifts[0], d2 / shifts[1])
-        characters = _characters(vehicle, centres)
-        # ω2² = D1 + (ω2² − D1) adds two positive numbers; ω1² from the product of the roots,
-        # D1 D3 − D2²/r_y² = k_f k_r L²/(m_s² r_y²) (Lagrange's identity, no cancellation).
-        w2_sq = d1 + shifts[1]
-        product = (
-            vehicle.front_ride_rate_n_per_m
-            * vehicle.rear_ride_rate_n_per_m
-            * (vehicle.wheelbase_m / (vehicle.sprung_mass_kg * vehicle.pitch_radius_of_gyration_m))
-            ** 2
-        )
-        frequencies = (math.sqrt(product / w2_sq), math.sqrt(w2_sq))
-        modes = [
-            PitchBounceMode(frequency / (2.0 * math.pi), centre, character)
-            for frequency, centre, character in zip(frequencies, centres, characters, strict=True)
-        ]
+        modes = _coupled_modes(vehicle, d1, d2, d3, r_y_sq)
     modes.sort(key=lambda mode: mode.frequency_hz)
     return PitchBounceModes(
         d1_per_s2=d1,

@@ -370,8 +370,8 @@ def quarter_car_response(car: QuarterCar, frequency_hz: ArrayLike) -> QuarterCar
     determinant = body_block * (m_us * s2 + z_t) + m_s * s2 * z_s
     if np.any(determinant == 0.0):
         raise ValueError("an undamped quarter car is excited exactly at a natural frequency")
-    # Extreme (valid) parameters can overflow here; every field is checked just below and an
-    # overflow becomes a ValueError, so numpy's own warning would only be noise.
+    # Extreme (valid) parameters can overflow here; :func:`_finite_response` turns that into a
+    # ValueError, so numpy's own warning would only be noise.
     with np.errstate(over="ignore", invalid="ignore"):
         body = z_s * z_t / determinant
         wheel = z_t * body_block / determinant
@@ -386,6 +386,11 @@ def quarter_car_response(car: QuarterCar, frequency_hz: ArrayLike) -> QuarterCar
             dynamic_tire_load=(-z_t * tire_deflection).astype(np.complex128),
             body_acceleration=(s2 * body).astype(np.complex128),
         )
+    return _finite_response(result)
+
+
+def _finite_response(result: QuarterCarResponse) -> QuarterCarResponse:
+    """The response, once every field is checked finite (an overflow becomes a ValueError)."""
     for name in QuarterCarResponse.__dataclass_fields__:
         if not np.all(np.isfinite(getattr(result, name))):
             raise ValueError("the response overflows: check the parameters and frequencies")
@@ -605,6 +610,50 @@ def static_tire_load_n(car: QuarterCar, gravity_m_s2: float = GRAVITY_M_S2) -> f
     return (car.sprung_mass_kg + car.unsprung_mass_kg) * gravity_m_s2
 
 
+def _polynomials(
+    m_s: FloatArray,
+    m_us: FloatArray,
+    k_s: FloatArray,
+    k_tr: FloatArray,
+    c_sh: FloatArray,
+    c_t: FloatArray,
+) -> tuple[FloatArray, FloatArray]:
+    """The coefficients of D(s), shape (N, 5), and of the numerators of travel, load and
+    acceleration, shape (N, 3, 6), highest power first (see :func:`quarter_car_pole_residue`;
+    lecture slide "Dynamic equations of the two dof system")."""
+    total = m_s + m_us
+    d = np.stack(
+        [
+            m_s * m_us,
+            m_s * (c_sh + c_t) + m_us * c_sh,
+            m_s * (k_s + k_tr) + m_us * k_s + c_sh * c_t,
+            c_sh * k_tr + k_s * c_t,
+            k_s * k_tr,
+        ],
+        axis=-1,
+    )
+    zero = np.zeros(d.shape[0])
+    numerators = np.stack(  # (N, 3 outputs, 6 coefficients of s⁵ ... s⁰)
+        [
+            np.stack([zero, zero, -m_s * c_t, -m_s * k_tr, zero, zero], axis=-1),
+            np.stack(
+                [
+                    c_t * m_s * m_us,
+                    c_t * total * c_sh + k_tr * m_s * m_us,
+                    c_t * total * k_s + k_tr * total * c_sh,
+                    k_tr * total * k_s,
+                    zero,
+                    zero,
+                ],
+                axis=-1,
+            ),
+            np.stack([zero, c_sh * c_t, c_sh * k_tr + k_s * c_t, k_s * k_tr, zero, zero], axis=-1),
+        ],
+        axis=1,
+    )
+    return d, numerators
+
+
 def quarter_car_pole_residue(
     sprung_mass_kg: FloatArray,
     unsprung_mass_kg: FloatArray,
@@ -647,41 +696,15 @@ def quarter_car_pole_residue(
     Lecture slide "Dynamic equations of the two dof system"; Wong §7.2 (Fig 7.6); Newland,
     Appendix 1 (residues N(p)/D'(p) of simple poles).
     """
-    m_s, m_us = sprung_mass_kg, unsprung_mass_kg
-    k_s, k_tr = spring_rate_n_per_m, tire_rate_n_per_m
-    c_sh, c_t = damping_n_s_per_m, tire_damping_n_s_per_m
-    total = m_s + m_us
-    d = np.stack(
-        [
-            m_s * m_us,
-            m_s * (c_sh + c_t) + m_us * c_sh,
-            m_s * (k_s + k_tr) + m_us * k_s + c_sh * c_t,
-            c_sh * k_tr + k_s * c_t,
-            k_s * k_tr,
-        ],
-        axis=-1,
+    d, numerators = _polynomials(
+        sprung_mass_kg,
+        unsprung_mass_kg,
+        spring_rate_n_per_m,
+        tire_rate_n_per_m,
+        damping_n_s_per_m,
+        tire_damping_n_s_per_m,
     )
-    n = d.shape[0]
     poles = quartic_roots(d)  # (N, 4)
-    zero = np.zeros(n)
-    numerators = np.stack(  # (N, 3 outputs, 6 coefficients of s⁵ ... s⁰)
-        [
-            np.stack([zero, zero, -m_s * c_t, -m_s * k_tr, zero, zero], axis=-1),
-            np.stack(
-                [
-                    c_t * m_s * m_us,
-                    c_t * total * c_sh + k_tr * m_s * m_us,
-                    c_t * total * k_s + k_tr * total * c_sh,
-                    k_tr * total * k_s,
-                    zero,
-                    zero,
-                ],
-                axis=-1,
-            ),
-            np.stack([zero, c_sh * c_t, c_sh * k_tr + k_s * c_t, k_s * k_tr, zero, zero], axis=-1),
-        ],
-        axis=1,
-    )
     powers = poles[:, :, None] ** np.arange(5, -1, -1)  # (N, 4, 6)
     at_poles = np.einsum("noc,nkc->nok", numerators, powers)  # N_o(p_k)
     derivative = d[:, None, :4] * np.array([4.0, 3.0, 2.0, 1.0]) * powers[:, :, 2:]

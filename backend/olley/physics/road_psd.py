@@ -356,6 +356,104 @@ def temporal_psd(model: RoadPsd, speed_m_s: float, frequency_hz: ArrayLike) -> T
     return TemporalPsd(frequency_hz=f, psd_m2_s=psd)
 
 
+def _profile_samples(length_m: float, step_m: float) -> int:
+    """N = floor(length/step) + 1 samples, 4 ≤ N ≤ :data:`MAX_PROFILE_SAMPLES`."""
+    positive("length_m", length_m)
+    positive("step_m", step_m)
+    samples = int(np.floor(length_m / step_m + 1e-9)) + 1
+    if samples < 4:
+        raise ValueError("the profile needs at least 4 samples (length_m ≥ 3 step_m)")
+    if samples > MAX_PROFILE_SAMPLES:
+        raise ValueError(
+            f"the profile would have {samples} samples, more than {MAX_PROFILE_SAMPLES}"
+        )
+    return samples
+
+
+def _upper_band(
+    step_m: float, n_min_cycles_per_m: float, n_max_cycles_per_m: float | None
+) -> float:
+    """The highest spatial frequency synthesised, checked against n_min and the Nyquist
+    frequency 1/(2 step) [cycle/m]."""
+    nyquist = 0.5 / step_m
+    n_max = (
+        min(DEFAULT_BAND_CYCLES_PER_M[1], nyquist)
+        if n_max_cycles_per_m is None
+        else (n_max_cycles_per_m)
+    )
+    positive("n_min_cycles_per_m", n_min_cycles_per_m)
+    if not (np.isfinite(n_max) and n_min_cycles_per_m < n_max <= nyquist * (1 + 1e-12)):
+        raise ValueError("need n_min < n_max ≤ 1/(2 step_m) (the Nyquist spatial frequency)")
+    return n_max
+
+
+def _ifft_elevation(
+    model: RoadPsd,
+    samples: int,
+    step_m: float,
+    n_min_cycles_per_m: float,
+    n_max: float,
+    rng: np.random.Generator,
+) -> FloatArray:
+    """The "ifft" method: X_k = (M A_k / 2) e^{jφ_k} on the FFT grid, inverted by irfft
+    (Shinozuka & Jan 1972; see :func:`synthesize_profile`)."""
+    m = samples
+    dn = 1.0 / (m * step_m)
+    k = np.arange(m // 2 + 1)
+    n_k = k * dn
+    inside = (n_k >= n_min_cycles_per_m) & (n_k <= n_max) & (k > 0)
+    if m % 2 == 0:
+        inside &= k < m // 2  # the Nyquist bin of an even record carries no phase
+    amplitude = np.zeros(k.size)
+    amplitude[inside] = np.sqrt(2.0 * spatial_psd_m3(model, n_k[inside]) * dn)
+    phase = rng.uniform(0.0, 2.0 * np.pi, k.size)
+    spectrum = 0.5 * m * amplitude * np.exp(1j * phase)
+    elevation: FloatArray = np.fft.irfft(spectrum, n=m)
+    return elevation
+
+
+def _harmonics_elevation(
+    model: RoadPsd,
+    distance: FloatArray,
+    length_m: float,
+    band: tuple[float, float],
+    harmonics: int | None,
+    rng: np.random.Generator,
+) -> FloatArray:
+    """The "harmonics" method: Σ_k A_k cos(2π n_k x + φ_k) summed directly, n_k randomly offset
+    in each of K equal bands (Shinozuka & Jan 1972; see :func:`synthesize_profile`)."""
+    n_min_cycles_per_m, n_max = band
+    samples = distance.size
+    count = (
+        int(
+            min(
+                np.ceil((n_max - n_min_cycles_per_m) * length_m),
+                MAX_HARMONIC_EVALUATIONS // samples,
+                DEFAULT_MAX_HARMONICS,
+            )
+        )
+        if harmonics is None
+        else harmonics
+    )
+    if count < 1:
+        raise ValueError("harmonics must be ≥ 1")
+    if count * samples > MAX_HARMONIC_EVALUATIONS:
+        raise ValueError(
+            f"harmonics × samples = {count * samples} exceeds {MAX_HARMONIC_EVALUATIONS}"
+        )
+    dn = (n_max - n_min_cycles_per_m) / count
+    n_k = n_min_cycles_per_m + (np.arange(count) + rng.uniform(0.0, 1.0, count)) * dn
+    amplitude = np.sqrt(2.0 * spatial_psd_m3(model, n_k) * dn)
+    phase = rng.uniform(0.0, 2.0 * np.pi, count)
+    elevation = np.zeros(samples)
+    chunk = max(1, 4_000_000 // samples)  # bound the temporary (chunk × samples) array
+    for start in range(0, count, chunk):
+        sl = slice(start, start + chunk)
+        arg = 2.0 * np.pi * np.outer(n_k[sl], distance) + phase[sl, None]
+        elevation += amplitude[sl] @ np.cos(arg)
+    return elevation
+
+
 def synthesize_profile(
     model: RoadPsd,
     length_m: float,
@@ -412,67 +510,15 @@ def synthesize_profile(
     Lecture "Road profile" ("recreate a road profile on which one drives"); Shinozuka & Jan (1972)
     (spectral representation with random phases).
     """
-    positive("length_m", length_m)
-    positive("step_m", step_m)
-    samples = int(np.floor(length_m / step_m + 1e-9)) + 1
-    if samples < 4:
-        raise ValueError("the profile needs at least 4 samples (length_m ≥ 3 step_m)")
-    if samples > MAX_PROFILE_SAMPLES:
-        raise ValueError(
-            f"the profile would have {samples} samples, more than {MAX_PROFILE_SAMPLES}"
-        )
-    nyquist = 0.5 / step_m
-    n_max = (
-        min(DEFAULT_BAND_CYCLES_PER_M[1], nyquist)
-        if n_max_cycles_per_m is None
-        else (n_max_cycles_per_m)
-    )
-    positive("n_min_cycles_per_m", n_min_cycles_per_m)
-    if not (np.isfinite(n_max) and n_min_cycles_per_m < n_max <= nyquist * (1 + 1e-12)):
-        raise ValueError("need n_min < n_max ≤ 1/(2 step_m) (the Nyquist spatial frequency)")
+    samples = _profile_samples(length_m, step_m)
+    n_max = _upper_band(step_m, n_min_cycles_per_m, n_max_cycles_per_m)
     rng = np.random.default_rng(seed)
     distance = np.arange(samples, dtype=np.float64) * step_m
     if method == "ifft":
-        m = samples
-        dn = 1.0 / (m * step_m)
-        k = np.arange(m // 2 + 1)
-        n_k = k * dn
-        inside = (n_k >= n_min_cycles_per_m) & (n_k <= n_max) & (k > 0)
-        if m % 2 == 0:
-            inside &= k < m // 2  # the Nyquist bin of an even record carries no phase
-        amplitude = np.zeros(k.size)
-        amplitude[inside] = np.sqrt(2.0 * spatial_psd_m3(model, n_k[inside]) * dn)
-        phase = rng.uniform(0.0, 2.0 * np.pi, k.size)
-        spectrum = 0.5 * m * amplitude * np.exp(1j * phase)
-        elevation = np.fft.irfft(spectrum, n=m)
+        elevation = _ifft_elevation(model, samples, step_m, n_min_cycles_per_m, n_max, rng)
     elif method == "harmonics":
-        count = (
-            int(
-                min(
-                    np.ceil((n_max - n_min_cycles_per_m) * length_m),
-                    MAX_HARMONIC_EVALUATIONS // samples,
-                    DEFAULT_MAX_HARMONICS,
-                )
-            )
-            if harmonics is None
-            else harmonics
-        )
-        if count < 1:
-            raise ValueError("harmonics must be ≥ 1")
-        if count * samples > MAX_HARMONIC_EVALUATIONS:
-            raise ValueError(
-                f"harmonics × samples = {count * samples} exceeds {MAX_HARMONIC_EVALUATIONS}"
-            )
-        dn = (n_max - n_min_cycles_per_m) / count
-        n_k = n_min_cycles_per_m + (np.arange(count) + rng.uniform(0.0, 1.0, count)) * dn
-        amplitude = np.sqrt(2.0 * spatial_psd_m3(model, n_k) * dn)
-        phase = rng.uniform(0.0, 2.0 * np.pi, count)
-        elevation = np.zeros(samples)
-        chunk = max(1, 4_000_000 // samples)  # bound the temporary (chunk × samples) array
-        for start in range(0, count, chunk):
-            sl = slice(start, start + chunk)
-            arg = 2.0 * np.pi * np.outer(n_k[sl], distance) + phase[sl, None]
-            elevation += amplitude[sl] @ np.cos(arg)
+        band = (n_min_cycles_per_m, n_max)
+        elevation = _harmonics_elevation(model, distance, length_m, band, harmonics, rng)
     else:
         raise ValueError(f"unknown synthesis method {method!r}")
     elevation = elevation - elevation.mean()
@@ -514,6 +560,69 @@ def random_sampled_profile(
     return SampledProfile(profile.distance_m + start_m, profile.elevation_m)
 
 
+def _uniform_profile(distance_m: ArrayLike, elevation_m: ArrayLike) -> tuple[float, FloatArray]:
+    """The profile's step and elevations, checked, resampled linearly onto a uniform grid of the
+    median step when its spacing is not uniform."""
+    x = np.asarray(distance_m, dtype=np.float64)
+    z = np.asarray(elevation_m, dtype=np.float64)
+    if x.ndim != 1 or z.ndim != 1 or x.size != z.size:
+        raise ValueError("distance_m and elevation_m must be 1-D arrays of the same length")
+    if x.size < 16:
+        raise ValueError("need at least 16 samples")
+    if x.size > MAX_PROFILE_SAMPLES:
+        raise ValueError(f"more than {MAX_PROFILE_SAMPLES} samples")
+    if not (np.all(np.isfinite(x)) and np.all(np.isfinite(z))):
+        raise ValueError("distance_m and elevation_m must be finite")
+    dx = np.diff(x)
+    if np.any(dx <= 0):
+        raise ValueError("distance_m must be strictly increasing")
+    step = float(np.median(dx))
+    if np.max(np.abs(dx - step)) > 1e-6 * step:
+        samples = int(np.floor((x[-1] - x[0]) / step)) + 1
+        grid = x[0] + np.arange(samples) * step
+        z = np.interp(grid, x, z)
+    return step, z
+
+
+def _welch_segment(n_samples: int, segment_samples: int | None) -> int:
+    """Welch's segment length: the power of two nearest N/4 by default, within [16, N]."""
+    if segment_samples is None:
+        segment = int(2 ** np.round(np.log2(n_samples / 4.0)))
+        segment = max(16, min(segment, n_samples))
+    else:
+        segment = int(segment_samples)
+        if not 8 <= segment <= n_samples:
+            raise ValueError("segment_samples must be within [8, number of samples]")
+    return segment
+
+
+def _fit_power_law(
+    n: FloatArray, psd: FloatArray, low: float, high: float
+) -> tuple[FloatArray, float, float]:
+    """The third-octave band edges over [low, high] and the least-squares line
+    log10 S = log10 G − p log10(n/n0) through the band averages: (edges, −p, log10 G)
+    (ISO 8608 fitted approximation)."""
+    # Third-octave band averages (energy / width) before the log-log fit: each band weighs the
+    # same, and a line spectrum (sum of harmonics) with empty Welch bins is not biased low.
+    edges = low * 2.0 ** (np.arange(0.0, np.log2(high / low) + 1e-9, 1.0 / 3.0))
+    centres, levels = [], []
+    for lo, hi in itertools.pairwise(edges):
+        inside = (n >= lo) & (n < hi)
+        if np.count_nonzero(inside) >= 1:
+            centres.append(np.sqrt(lo * hi))
+            levels.append(float(np.mean(psd[inside])))
+    level_array = np.asarray(levels)
+    if np.count_nonzero(level_array > 0) < 3:
+        raise ValueError("too few PSD points inside the fit band; give a longer profile")
+    positive = level_array > 0
+    slope, intercept = np.polyfit(
+        np.log10(np.asarray(centres)[positive] / ISO8608_REFERENCE_SPATIAL_FREQUENCY_CYCLES_PER_M),
+        np.log10(level_array[positive]),
+        1,
+    )
+    return edges, slope, intercept
+
+
 def estimate_profile_psd(
     distance_m: ArrayLike,
     elevation_m: ArrayLike,
@@ -553,32 +662,8 @@ def estimate_profile_psd(
     estimation and fitted approximation); Welch (1967), IEEE Trans. Audio Electroacoust. 15(2)
     (``scipy.signal.welch``).
     """
-    x = np.asarray(distance_m, dtype=np.float64)
-    z = np.asarray(elevation_m, dtype=np.float64)
-    if x.ndim != 1 or z.ndim != 1 or x.size != z.size:
-        raise ValueError("distance_m and elevation_m must be 1-D arrays of the same length")
-    if x.size < 16:
-        raise ValueError("need at least 16 samples")
-    if x.size > MAX_PROFILE_SAMPLES:
-        raise ValueError(f"more than {MAX_PROFILE_SAMPLES} samples")
-    if not (np.all(np.isfinite(x)) and np.all(np.isfinite(z))):
-        raise ValueError("distance_m and elevation_m must be finite")
-    dx = np.diff(x)
-    if np.any(dx <= 0):
-        raise ValueError("distance_m must be strictly increasing")
-    step = float(np.median(dx))
-    if np.max(np.abs(dx - step)) > 1e-6 * step:
-        samples = int(np.floor((x[-1] - x[0]) / step)) + 1
-        grid = x[0] + np.arange(samples) * step
-        z = np.interp(grid, x, z)
-    n_samples = z.size
-    if segment_samples is None:
-        segment = int(2 ** np.round(np.log2(n_samples / 4.0)))
-        segment = max(16, min(segment, n_samples))
-    else:
-        segment = int(segment_samples)
-        if not 8 <= segment <= n_samples:
-            raise ValueError("segment_samples must be within [8, number of samples]")
+    step, z = _uniform_profile(distance_m, elevation_m)
+    segment = _welch_segment(z.size, segment_samples)
     n, psd = signal.welch(
         z, fs=1.0 / step, window="hann", nperseg=segment, detrend="linear", scaling="density"
     )
@@ -588,24 +673,7 @@ def estimate_profile_psd(
     high = min(fit_max_cycles_per_m, 0.8 * 0.5 / step)
     if not low < high:
         raise ValueError("the fit band is empty for this profile; give a longer profile")
-    # Third-octave band averages (energy / width) before the log-log fit: each band weighs the
-    # same, and a line spectrum (sum of harmonics) with empty Welch bins is not biased low.
-    edges = low * 2.0 ** (np.arange(0.0, np.log2(high / low) + 1e-9, 1.0 / 3.0))
-    centres, levels = [], []
-    for lo, hi in itertools.pairwise(edges):
-        inside = (n >= lo) & (n < hi)
-        if np.count_nonzero(inside) >= 1:
-            centres.append(np.sqrt(lo * hi))
-            levels.append(float(np.mean(psd[inside])))
-    level_array = np.asarray(levels)
-    if np.count_nonzero(level_array > 0) < 3:
-        raise ValueError("too few PSD points inside the fit band; give a longer profile")
-    positive = level_array > 0
-    slope, intercept = np.polyfit(
-        np.log10(np.asarray(centres)[positive] / ISO8608_REFERENCE_SPATIAL_FREQUENCY_CYCLES_PER_M),
-        np.log10(level_array[positive]),
-        1,
-    )
+    edges, slope, intercept = _fit_power_law(n, psd, low, high)
     g = float(10.0**intercept)
     band = (n >= edges[0]) & (n < edges[-1])
     return ProfilePsdEstimate(

@@ -188,6 +188,83 @@ class Optimum:
     iterations: int
 
 
+class _ScaledProblem:
+    """The optimisation in parameters scaled to [0, 1] over their ranges: the objective and the
+    limits, each (max − figure)/scale ≥ 0 or (figure − min)/scale ≥ 0 with scale = |bound| or
+    1, with their central-difference gradients from one batch of 1 + 2d designs (Kraft 1988)."""
+
+    def __init__(
+        self,
+        evaluate: Evaluate,
+        start: Mapping[str, float],
+        ranges: Mapping[str, tuple[float, float]],
+        objective: str,
+        limits: Mapping[str, tuple[float | None, float | None]],
+    ) -> None:
+        self.evaluate, self.objective = evaluate, objective
+        self.names = list(ranges)
+        self.low = np.array([ranges[n][0] for n in self.names])
+        self.span = np.array([ranges[n][1] - ranges[n][0] for n in self.names])
+        if np.any(self.span <= 0):
+            raise ValueError("each optimised parameter needs a range low < high")
+        self.fixed = {k: float(v) for k, v in start.items()}
+        self.checks = [
+            (name, bound, sign)
+            for name, (lo, hi) in limits.items()
+            for bound, sign in ((lo, -1.0), (hi, 1.0))
+            if bound is not None
+        ]
+        self.cache: dict[bytes, tuple[FloatArray, FloatArray, FloatArray, FloatArray]] = {}
+
+    def designs(self, x: FloatArray) -> tuple[dict[str, FloatArray], FloatArray]:
+        """The point x and its central differences as designs, and the points after clipping."""
+        d = len(self.names)
+        h = OPTIMUM_STEP
+        points = np.repeat(x[None, :], 1 + 2 * d, axis=0)
+        for i in range(d):
+            points[1 + 2 * i, i] += h
+            points[2 + 2 * i, i] -= h
+        points = np.clip(points, 0.0, 1.0)
+        values = {k: np.full(points.shape[0], v) for k, v in self.fixed.items()}
+        for i, name in enumerate(self.names):
+            values[name] = self.low[i] + self.span[i] * points[:, i]
+        return values, points
+
+    def evaluated(self, x: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
+        """(objective, its gradient, constraints ≥ 0, their Jacobian) at x, cached."""
+        key = np.asarray(x, dtype=np.float64).tobytes()
+        if key not in self.cache:
+            batch, points = self.designs(np.asarray(x, dtype=np.float64))
+            figures = self.evaluate(batch)
+            columns = [figures[self.objective]] + [
+                sign * (figures[name] - bound) / (abs(bound) or 1.0)
+                for name, bound, sign in self.checks
+            ]
+            table = np.vstack(columns)  # (1 + C, 1 + 2d)
+            steps = points[1::2, :].diagonal() - points[2::2, :].diagonal()
+            gradient = (table[:, 1::2] - table[:, 2::2]) / np.where(steps > 0, steps, 1.0)
+            self.cache[key] = (table[0, 0:1], gradient[0], -table[1:, 0], -gradient[1:])
+        return self.cache[key]
+
+    def design_at(self, x: FloatArray) -> dict[str, float]:
+        """The design at the scaled point x (the other parameters as the start's)."""
+        design = dict(self.fixed)
+        for i, name in enumerate(self.names):
+            design[name] = float(self.low[i] + self.span[i] * x[i])
+        return design
+
+
+def _within_limits(
+    figures: Mapping[str, float], limits: Mapping[str, tuple[float | None, float | None]]
+) -> bool:
+    """Every limited figure within its bounds, to 1e-9 of the bound's size."""
+    return all(
+        (lo is None or figures[name] >= lo - 1e-9 * (abs(lo) or 1.0))
+        and (hi is None or figures[name] <= hi + 1e-9 * (abs(hi) or 1.0))
+        for name, (lo, hi) in limits.items()
+    )
+
+
 def continuous_optimum(
     evaluate: Evaluate,
     start: Mapping[str, float],
@@ -226,50 +303,10 @@ def continuous_optimum(
     ----------
     Kraft (1988), SLSQP; ``scipy.optimize.minimize(method="SLSQP")``; Sharp & Crolla (1987).
     """
-    names = list(ranges)
-    low = np.array([ranges[n][0] for n in names])
-    span = np.array([ranges[n][1] - ranges[n][0] for n in names])
-    if np.any(span <= 0):
-        raise ValueError("each optimised parameter needs a range low < high")
-    fixed = {k: float(v) for k, v in start.items()}
-    checks = [
-        (name, bound, sign)
-        for name, (lo, hi) in limits.items()
-        for bound, sign in ((lo, -1.0), (hi, 1.0))
-        if bound is not None
-    ]
-    cache: dict[bytes, tuple[FloatArray, FloatArray, FloatArray, FloatArray]] = {}
-
-    def designs(x: FloatArray) -> dict[str, FloatArray]:
-        d = len(names)
-        h = OPTIMUM_STEP
-        points = np.repeat(x[None, :], 1 + 2 * d, axis=0)
-        for i in range(d):
-            points[1 + 2 * i, i] += h
-            points[2 + 2 * i, i] -= h
-        points = np.clip(points, 0.0, 1.0)
-        values = {k: np.full(points.shape[0], v) for k, v in fixed.items()}
-        for i, name in enumerate(names):
-            values[name] = low[i] + span[i] * points[:, i]
-        values["__step__"] = points  # popped below; keeps the actual steps after clipping
-        return values
-
-    def evaluated(x: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
-        key = np.asarray(x, dtype=np.float64).tobytes()
-        if key not in cache:
-            batch = designs(np.asarray(x, dtype=np.float64))
-            points = batch.pop("__step__")
-            figures = evaluate(batch)
-            columns = [figures[objective]] + [
-                sign * (figures[name] - bound) / (abs(bound) or 1.0) for name, bound, sign in checks
-            ]
-            table = np.vstack(columns)  # (1 + C, 1 + 2d)
-            steps = points[1::2, :].diagonal() - points[2::2, :].diagonal()
-            gradient = (table[:, 1::2] - table[:, 2::2]) / np.where(steps > 0, steps, 1.0)
-            cache[key] = (table[0, 0:1], gradient[0], -table[1:, 0], -gradient[1:])
-        return cache[key]
-
-    x0 = np.clip((np.array([start[n] for n in names]) - low) / span, 0.0, 1.0)
+    problem = _ScaledProblem(evaluate, start, ranges, objective, limits)
+    evaluated = problem.evaluated
+    scaled = (np.array([start[n] for n in problem.names]) - problem.low) / problem.span
+    x0 = np.clip(scaled, 0.0, 1.0)
     constraints = (
         [
             {
@@ -278,7 +315,7 @@ def continuous_optimum(
                 "jac": lambda x: evaluated(x)[3],
             }
         ]
-        if checks
+        if problem.checks
         else []
     )
     result = optimize.minimize(
@@ -286,26 +323,18 @@ def continuous_optimum(
         x0,
         jac=lambda x: evaluated(x)[1],
         method="SLSQP",
-        bounds=[(0.0, 1.0)] * len(names),
+        bounds=[(0.0, 1.0)] * len(problem.names),
         constraints=constraints,
         options={"maxiter": OPTIMUM_MAX_ITERATIONS, "ftol": 1e-10},
     )
-    x = np.clip(np.asarray(result.x, dtype=np.float64), 0.0, 1.0)
-    design = dict(fixed)
-    for i, name in enumerate(names):
-        design[name] = float(low[i] + span[i] * x[i])
+    design = problem.design_at(np.clip(np.asarray(result.x, dtype=np.float64), 0.0, 1.0))
     figures = {
         k: float(v[0]) for k, v in evaluate({k: np.array([v]) for k, v in design.items()}).items()
     }
-    ok = all(
-        (lo is None or figures[name] >= lo - 1e-9 * (abs(lo) or 1.0))
-        and (hi is None or figures[name] <= hi + 1e-9 * (abs(hi) or 1.0))
-        for name, (lo, hi) in limits.items()
-    )
     return Optimum(
         design=design,
         figures=figures,
-        feasible=ok,
+        feasible=_within_limits(figures, limits),
         success=bool(result.success),
         message=str(result.message),
         iterations=int(result.nit),

@@ -1,4 +1,5 @@
-"""The physics core imports nothing from the web stack (issue 2: "a test walks the imports")."""
+"""The physics core imports nothing from the web stack (a test walks the imports), and its
+package docstrings list every module."""
 
 from __future__ import annotations
 
@@ -83,10 +84,32 @@ def test_every_module_imports_in_process() -> None:
         assert importlib.import_module(name) is not None
 
 
+def _listed(doc: str) -> set[str]:
+    """The first word of each line of a docstring's "Modules" section."""
+    section = doc.split("Modules\n-------", 1)[1].split("\n\n", 1)[0]
+    return {line.split()[0] for line in section.splitlines() if line.strip()}
+
+
+def _public_modules(directory: Path) -> set[str]:
+    """The public modules and packages of a directory."""
+    modules = {p.stem for p in directory.glob("*.py") if not p.stem.startswith("_")}
+    packages = {p.name for p in directory.iterdir() if (p / "__init__.py").is_file()}
+    return modules | {name for name in packages if not name.startswith("_")}
+
+
 def test_the_package_docstring_lists_every_module() -> None:
-    # Issue 10: the package docstring listed 9 modules and left out road_psd,
-    # tire_nonuniformity, comfort and random_response. Every public module has a line there.
-    doc = olley.physics.__doc__ or ""
-    listed = {line.split()[0] for line in doc.split("-------", 1)[1].splitlines() if line.strip()}
-    modules = {p.stem for p in PHYSICS_DIR.glob("*.py") if not p.stem.startswith("_")}
+    # Every public module and subpackage has a line there.
+    listed = _listed(olley.physics.__doc__ or "")
+    modules = _public_modules(PHYSICS_DIR)
+    assert modules <= listed, sorted(modules - listed)
+
+
+@pytest.mark.parametrize(
+    "package",
+    sorted(p.name for p in PHYSICS_DIR.iterdir() if (p / "__init__.py").is_file()),
+)
+def test_each_subpackage_docstring_lists_its_modules(package: str) -> None:
+    module = importlib.import_module(f"olley.physics.{package}")
+    listed = _listed(module.__doc__ or "")
+    modules = _public_modules(PHYSICS_DIR / package)
     assert modules <= listed, sorted(modules - listed)

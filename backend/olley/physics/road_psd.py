@@ -49,7 +49,7 @@ DEFAULT_MAX_HARMONICS: Final[int] = 5000
 """Default upper limit on the number of harmonics of the "harmonics" synthesis."""
 
 DEFAULT_BAND_CYCLES_PER_M: Final[tuple[float, float]] = (0.01, 10.0)
-"""Default spatial-frequency band [cycle/m] for synthesis and random response (issue 5)."""
+"""Default spatial-frequency band [cycle/m] for synthesis and random response."""
 
 SynthesisMethod = Literal["ifft", "harmonics"]
 

@@ -27,7 +27,7 @@ def janeway() -> tuple[Figure, Table]:
     ----------
     SAE J6a Ride and Vibration Data Manual (Janeway); Wong Fig. 7.1; lecture "Human response to
     vibrations" (the three laws, 0.0508 m at 1 Hz); core
-    :func:`olley.physics.janeway_limits`.
+    :func:`olley.physics.comfort.limits.janeway_limits`.
     """
     f = np.union1d(frequency_grid(1.0, 60.0, 300), [6.0, 20.0])
     limits = janeway_limits(f)
@@ -69,7 +69,7 @@ def weightings() -> tuple[Figure, Table]:
     References
     ----------
     ISO 2631-1:1997 Annex A (transfer functions), Table 3; core
-    :func:`olley.physics.weighting_gain`.
+    :func:`olley.physics.comfort.weightings.weighting_gain`.
     """
     f = frequency_grid(0.1, 400.0, 361)
     wk = weighting_gain("Wk", f)
@@ -98,7 +98,7 @@ def iso2631_1978() -> tuple[Figure, Table]:
     ----------
     ISO 2631:1978; Wong Fig. 7.2(a); lecture "Human response to vibrations" (exposure limit ×2,
     +6 dB; reduced comfort ÷3.15, −10 dB); core
-    :func:`olley.physics.iso2631_1978_boundaries`.
+    :func:`olley.physics.comfort.limits.iso2631_1978_boundaries`.
     """
     f = np.union1d(frequency_grid(1.0, 80.0, 241), [4.0, 8.0])
     fig, (ax,) = new_figure(height_in=5.6)
@@ -141,7 +141,7 @@ def absorbed_power() -> tuple[Figure, Table]:
     ----------
     Pradko & Lee (1966), SAE 660139; lecture "Human response to vibrations" (absorbed power,
     6 W at the driver's position, US Army AMM-75, NATO Reference Mobility Model); core
-    :func:`olley.physics.absorbed_power_gain_w_per_m2_s4`.
+    :func:`olley.physics.comfort.weightings.absorbed_power_gain_w_per_m2_s4`.
     """
     f = frequency_grid(0.5, 80.0, 301)
     gain = absorbed_power_gain_w_per_m2_s4(f)

@@ -14,13 +14,18 @@ pitch_bounce        2-dof pitch-bounce model (Wong Fig 7.7), oscillation centres
 olley_rules         Olley's four rules, and the ride frequencies behind rule 1
 wheelbase           wheelbase filtering (Gillespie Fig 5.29)
 half_car            4-dof half car: modes, frequency responses with the wheelbase delay
+                    (package: model, equivalents, modes, frequency response)
 roads               deterministic road inputs (bump, pothole, step, sine, samples)
-simulation          exact time-domain response of the half car over the continuous road
+simulation          exact time-domain response of the half and full car over the continuous road
+                    (package: entry points, engine, stepping, road inputs, extremes)
 road_psd            road PSDs, ISO 8608 classes, profile synthesis and classification
 tire_nonuniformity  imbalance, radial force harmonics from runout, critical speeds
 comfort             Janeway, ISO 2631-1 Wk/Wd, a_w, VDV, ISO 2631 (1978), absorbed power
+                    (package: weightings, record evaluation, third-octave bands, limits)
 spectral            exact band integrals of rational spectra (pole–residue form), batched
 full_car            7-dof full car: roll from springs, tracks and anti-roll bars; modes, responses
+                    (package: model, modes, frequency response, random road on two tracks)
 random_response     quarter and half car on a road PSD, one or many designs; ride-limiting speed
+                    (package: per model, the ride-limiting speed, the band integrals)
 sweeps              design grids, the comfort–road-holding Pareto front, the best design, optimum
 """

@@ -5,9 +5,9 @@ Run by hand (not a test)::
     .venv/bin/python benchmarks/bench_simulation.py                 # against BASELINE_REV
     .venv/bin/python benchmarks/bench_simulation.py --baseline HEAD~3 --rounds 7
 
-Issue 10 made the simulation exact for the continuous road (a bump, pothole, step or sine in
-closed form, a sampled profile linear between its own samples) and added the extremes found
-between the samples; it asked that an ordinary simulation cost at most twice what it did. This
+The simulation became exact for the continuous road (a bump, pothole, step or sine in closed
+form, a sampled profile linear between its own samples), with the extremes found between the
+samples; an ordinary simulation was to cost at most twice what it did. This
 script checks the baseline revision out into a temporary ``git worktree``, then, in alternating
 rounds so that both see the same machine, times in a fresh interpreter per tree:
 
@@ -36,7 +36,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 BASELINE_REV = "6d1b478"
-"""The last commit before issue 10's exact simulation."""
+"""The last commit before the exact simulation."""
 
 WORKER = textwrap.dedent(
     """

@@ -1,4 +1,4 @@
-"""Benchmark of the batched random response (issue 12) beside the one-by-one loop it replaces.
+"""Benchmark of the batched random response beside the one-by-one loop it replaces.
 
 Run by hand (not a test)::
 
@@ -37,7 +37,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 BASELINE_REV = "79ed200"
-"""The last commit before the batched random response (issue 12)."""
+"""The last commit before the batched random response."""
 
 WORKER = textwrap.dedent(
     """

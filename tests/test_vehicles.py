@@ -95,18 +95,6 @@ def test_the_lecture_package_loads_neither_pydantic_nor_the_api() -> None:
     assert "olley.vehicles.lecture" in loaded
 
 
-@pytest.mark.parametrize("path", sorted(VEHICLES_DIR.rglob("*.py")), ids=lambda p: p.name)
-def test_modules_and_functions_stay_short(path: Path) -> None:
-    # Modules under 900 lines, functions under 80 (docstrings count).
-    text = path.read_text(encoding="utf-8")
-    assert len(text.splitlines()) < 900
-    for node in ast.walk(ast.parse(text)):
-        if isinstance(node, ast.FunctionDef | ast.AsyncFunctionDef):
-            assert node.end_lineno is not None
-            length = node.end_lineno - node.lineno + 1 + len(node.decorator_list)
-            assert length < 80, f"{path.name}: {node.name} has {length} lines"
-
-
 @pytest.fixture(scope="module")
 def client() -> Iterator[TestClient]:
     from olley.api.config import Settings

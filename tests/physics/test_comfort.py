@@ -170,7 +170,7 @@ def sine_record(frequency_hz: float, sample_rate_hz: float, settling_s: float) -
 
 @pytest.mark.parametrize("name", ["Wk", "Wd"])
 def test_weighted_rms_of_sines_is_the_annex_a_gain_at_every_rate(name: str) -> None:
-    # Issue 10, defect 6: at 50 Hz the bilinear filter was 16 % (Wk, 16 Hz), 48 % (Wk, 20 Hz)
+    # At 50 Hz a bilinear filter would be 16 % (Wk, 16 Hz), 48 % (Wk, 20 Hz)
     # and 13 % (Wd, 10 Hz) low. a_w of a unit sine after 10 s of settling (the 0.4 Hz high-pass
     # decays as e^(−1.78 t)) must be |H(j2πf)|/√2 within 2 % from 0.5 Hz to the band limit.
     # The reference first: it reproduces Table 3 to the table's rounding (Wd 10 Hz: see above).
@@ -290,7 +290,7 @@ def test_comfort_scale_switches_at_annex_c_lower_bounds(bound: float, words: str
 
 
 def test_comfort_scale_ends() -> None:
-    # Issue 5: "from 'not uncomfortable' below 0.315 m/s² to 'extremely uncomfortable' above
+    # The scale: "from 'not uncomfortable' below 0.315 m/s² to 'extremely uncomfortable' above
     # 2 m/s²" — 2.1 m/s² lies in Annex C's 1.25–2.5 overlap, but above 2 it is extremely.
     assert comfort_rating(0.0) == "not uncomfortable"
     assert comfort_rating(0.3) == "not uncomfortable"

@@ -1,4 +1,4 @@
-"""The 7-dof full car (issue 13) against references written here: its own M-K model from the
+"""The 7-dof full car against references written here: its own M-K model from the
 corner geometry, the half car it must equal on identical tracks, and the rigid-tire roll formula."""
 
 from __future__ import annotations

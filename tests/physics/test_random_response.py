@@ -210,7 +210,7 @@ def _periodic(profile_m: np.ndarray, step_m: float, x: np.ndarray) -> np.ndarray
 
 @pytest.mark.parametrize("seed", [0, 1])
 def test_quarter_car_against_lsim(seed: int) -> None:
-    # Monte-Carlo check (issue 5, 5 %): drive the state space of quarter_car_state_space with
+    # Monte-Carlo check (within 5 %): drive the state space of quarter_car_state_space with
     # scipy.signal.lsim over a synthesised class-C profile, 2000 m at 20 m/s, and compare the
     # r.m.s. values over one full period of the (periodic, ifft) profile after 10 s of settling.
     road = iso8608_psd("C")
@@ -396,7 +396,7 @@ def _body_acceleration_per_road(car: QuarterCar, f: np.ndarray) -> np.ndarray:
 
 
 def test_third_octave_bands_against_adaptive_quadrature() -> None:
-    # Issue 11: the third-octave band r.m.s. of the body acceleration comes from the core. Each
+    # The third-octave band r.m.s. of the body acceleration comes from the core. Each
     # band against scipy.integrate.quad of |Z̈1/Z0|² S(f) over its edges, with the closed-form
     # transfer above and the ISO 8608 class C PSD Gd (n/n0)^-2 / V (n = f/V): within 1e-4.
     car = QuarterCar(400.0, 40.0, 20e3, 200e3, damping_n_s_per_m=1500.0)

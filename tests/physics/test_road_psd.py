@@ -1,4 +1,4 @@
-"""Road PSD models, ISO 8608 classes, profile synthesis and PSD estimation (issue 5)."""
+"""Road PSD models, ISO 8608 classes, profile synthesis and PSD estimation."""
 
 from __future__ import annotations
 
@@ -125,7 +125,7 @@ def _octave_errors(method: str, seed: int) -> list[float]:
 @pytest.mark.parametrize("method", ["ifft", "harmonics"])
 @pytest.mark.parametrize("seed", [0, 1])
 def test_welch_psd_matches_model_per_octave(method: str, seed: int) -> None:
-    # Issue 5: the Welch PSD of a long synthesised profile within 15 % in every octave.
+    # The Welch PSD of a long synthesised profile within 15 % in every octave.
     errors = _octave_errors(method, seed)
     np.testing.assert_array_less(np.abs(errors), 0.15)
 

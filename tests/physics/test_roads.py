@@ -47,7 +47,7 @@ def test_pothole_is_negative_bump() -> None:
 
 
 def test_step_closed_form() -> None:
-    # z = 0 for x < x0, h (x − x0)/ℓ_r over the rise, h after it (issue 10: a tire's contact
+    # z = 0 for x < x0, h (x − x0)/ℓ_r over the rise, h after it (ℓ_r: a tire's contact
     # length); with ℓ_r = 0 it is the exact jump, h for x >= x0.
     ramp = Step(height_m=-0.03, start_m=2.0, rise_length_m=0.2)
     x = np.array([-3.0, 1.999999, 2.0, 2.05, 2.1, 2.2, 2.5, 100.0])

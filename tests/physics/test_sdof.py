@@ -141,7 +141,7 @@ def test_invalid_inputs_raise() -> None:
     tire=st.floats(1e3, 1e8),
 )
 def test_spring_for_a_series_rate_inverts_the_series_rate(spring: float, tire: float) -> None:
-    # 1/k* = 1/k_s + 1/k_t, so the spring of k* and k_t is k_s again (issue 11: the presets'
+    # 1/k* = 1/k_s + 1/k_t, so the spring of k* and k_t is k_s again (the presets'
     # springs come from their target ride rates through this inverse).
     ride = series_rate_n_per_m(spring, tire)
     assert spring_for_series_rate_n_per_m(ride, tire) == pytest.approx(spring, rel=1e-9)

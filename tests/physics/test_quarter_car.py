@@ -484,3 +484,33 @@ def test_everything_is_finite_over_a_wide_range(car: QuarterCar) -> None:
     ] + [v for m in modes.modes for v in (m.natural_frequency_hz, m.damping_ratio)]
     assert all(math.isfinite(v) for v in values)
     assert all(m.damping_ratio >= 0.0 for m in modes.modes)
+
+
+def test_an_overdamped_cars_slow_root_keeps_its_digits() -> None:
+    # A light wheel under a heavy damper: the slow real root (≈ −3.8e-6 1/s) lies 14 decades
+    # below ‖A‖ ≈ c/m_us, where the state matrix's eigenvalues are exact only to ε‖A‖; it came
+    # out as 0. Reference: the roots of D(s) = det(M s² + C s + K) by mpmath at 50 digits.
+    import mpmath
+
+    car = QuarterCar(10010.0, 0.001, 1.0, 1.0, 265890.0, 0.0)
+    m_s, m_us, k_s, k_t, c = 10010.0, 0.001, 1.0, 1.0, 265890.0
+    coefficients = [
+        m_s * m_us,
+        (m_s + m_us) * c,
+        m_s * (k_s + k_t) + m_us * k_s,
+        c * k_t,
+        k_s * k_t,
+    ]
+    with mpmath.workdps(50):
+        ascending = coefficients[::-1]
+        roots = [
+            complex(r) for r in mpmath.polyroots(ascending, maxsteps=200, extraprec=200, asc=True)
+        ]
+    pair = next(r for r in roots if r.imag > 0)
+    slow, fast = sorted((r.real for r in roots if r.imag == 0), key=abs)
+    body, other = quarter_car_modes(car).modes
+    assert body.natural_frequency_hz == pytest.approx(abs(pair) / (2 * math.pi), rel=1e-9)
+    assert body.damping_ratio == pytest.approx(-pair.real / abs(pair), rel=1e-9)
+    assert other.natural_frequency_hz == pytest.approx(
+        math.sqrt(slow * fast) / (2 * math.pi), rel=1e-9
+    )

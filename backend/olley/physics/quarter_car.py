@@ -223,6 +223,43 @@ def undamped_frequencies_rad_s2(car: QuarterCar) -> tuple[float, float]:
     return 2.0 * c1 / (b1 + rho), (b1 + rho) / (2.0 * a1)
 
 
+def _characteristic_polynomial(car: QuarterCar) -> FloatArray:
+    """D(s) = det(M s² + C s + K), highest power first (lecture slide "Characteristic
+    equation", with the dampers): the same coefficients as :func:`quarter_car_pole_residue`."""
+    d, _ = _polynomials(
+        *(
+            np.array([value])
+            for value in (
+                car.sprung_mass_kg,
+                car.unsprung_mass_kg,
+                car.spring_rate_n_per_m,
+                car.tire_rate_n_per_m,
+                car.damping_n_s_per_m,
+                car.tire_damping_n_s_per_m,
+            )
+        )
+    )
+    coefficients: FloatArray = d[0]
+    return coefficients
+
+
+def _polished_roots(coefficients: FloatArray, roots: ComplexArray) -> ComplexArray:
+    """Roots of the polynomial, each polished by three Newton steps from its estimate.
+
+    The eigenvalues of the state matrix are exact to ε‖A‖ in absolute terms, so an overdamped
+    car's slow root (≈ −k_s k_tr/(c (k_s + k_tr)), far below ‖A‖ ≈ c/m_us) can lose every digit,
+    down to 0; Newton's method on D(s), whose coefficients are exact to ε each, gives it back to
+    full relative precision (a root that was 0 starts from −D(0)/D'(0)).
+    """
+    slope = np.polyder(coefficients)
+    polished = roots.copy()
+    for _ in range(3):
+        change = np.polyval(coefficients, polished) / np.polyval(slope, polished)
+        step = np.isfinite(change) & (np.polyval(slope, polished) != 0)
+        polished = np.where(step, polished - change, polished)
+    return polished
+
+
 def _modes_from_eigenvalues(eigenvalues: ComplexArray) -> tuple[Mode, Mode]:
     # Group the 4 eigenvalues into two second-order factors s² + 2ζω_n s + ω_n²:
     # a complex pair λ, λ̄ gives ω_n = |λ| and ζ = −Re λ/|λ|; two real (overdamped)
@@ -297,7 +334,10 @@ def quarter_car_modes(car: QuarterCar) -> QuarterCarModes:
         modes = (Mode(f1, 0.0), Mode(f2, 0.0))
     else:
         a, _, _, _ = quarter_car_state_space(car)
-        modes = _modes_from_eigenvalues(np.linalg.eigvals(a).astype(np.complex128))
+        eigenvalues = np.linalg.eigvals(a).astype(np.complex128)
+        modes = _modes_from_eigenvalues(
+            _polished_roots(_characteristic_polynomial(car), eigenvalues)
+        )
     return QuarterCarModes(
         body_frequency_hz=f1,
         wheel_hop_frequency_hz=f2,

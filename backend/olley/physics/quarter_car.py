@@ -18,10 +18,11 @@ Vehicles*, Fig 7.6 (2-dof quarter-car model) and section 7.2.
 
 from __future__ import annotations
 
+import cmath
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, fields, replace
-from typing import Final
+from typing import Any, Final
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -223,41 +224,29 @@ def undamped_frequencies_rad_s2(car: QuarterCar) -> tuple[float, float]:
     return 2.0 * c1 / (b1 + rho), (b1 + rho) / (2.0 * a1)
 
 
-def _characteristic_polynomial(car: QuarterCar) -> FloatArray:
-    """D(s) = det(M s² + C s + K), highest power first (lecture slide "Characteristic
-    equation", with the dampers): the same coefficients as :func:`quarter_car_pole_residue`."""
-    d, _ = _polynomials(
-        *(
-            np.array([value])
-            for value in (
-                car.sprung_mass_kg,
-                car.unsprung_mass_kg,
-                car.spring_rate_n_per_m,
-                car.tire_rate_n_per_m,
-                car.damping_n_s_per_m,
-                car.tire_damping_n_s_per_m,
-            )
-        )
-    )
-    coefficients: FloatArray = d[0]
-    return coefficients
-
-
-def _polished_roots(coefficients: FloatArray, roots: ComplexArray) -> ComplexArray:
-    """Roots of the polynomial, each polished by three Newton steps from its estimate.
+def _polished_roots(coefficients: list[float], roots: ComplexArray) -> ComplexArray:
+    """Roots of the polynomial (highest power first), each polished by three Newton steps.
 
     The eigenvalues of the state matrix are exact to ε‖A‖ in absolute terms, so an overdamped
     car's slow root (≈ −k_s k_tr/(c (k_s + k_tr)), far below ‖A‖ ≈ c/m_us) can lose every digit,
     down to 0; Newton's method on D(s), whose coefficients are exact to ε each, gives it back to
     full relative precision (a root that was 0 starts from −D(0)/D'(0)).
     """
-    slope = np.polyder(coefficients)
-    polished = roots.copy()
-    for _ in range(3):
-        change = np.polyval(coefficients, polished) / np.polyval(slope, polished)
-        step = np.isfinite(change) & (np.polyval(slope, polished) != 0)
-        polished = np.where(step, polished - change, polished)
-    return polished
+    slope = [c * (len(coefficients) - 1 - i) for i, c in enumerate(coefficients[:-1])]
+    polished = []
+    for root in roots.tolist():
+        s = complex(root)
+        for _ in range(3):
+            value = derivative = 0j
+            for c in coefficients:
+                value = value * s + c
+            for c in slope:
+                derivative = derivative * s + c
+            if derivative == 0 or not cmath.isfinite(value / derivative):
+                break
+            s -= value / derivative
+        polished.append(s)
+    return np.array(polished, dtype=np.complex128)
 
 
 def _modes_from_eigenvalues(eigenvalues: ComplexArray) -> tuple[Mode, Mode]:
@@ -335,9 +324,15 @@ def quarter_car_modes(car: QuarterCar) -> QuarterCarModes:
     else:
         a, _, _, _ = quarter_car_state_space(car)
         eigenvalues = np.linalg.eigvals(a).astype(np.complex128)
-        modes = _modes_from_eigenvalues(
-            _polished_roots(_characteristic_polynomial(car), eigenvalues)
+        d = _denominator(
+            car.sprung_mass_kg,
+            car.unsprung_mass_kg,
+            car.spring_rate_n_per_m,
+            car.tire_rate_n_per_m,
+            car.damping_n_s_per_m,
+            car.tire_damping_n_s_per_m,
         )
+        modes = _modes_from_eigenvalues(_polished_roots(d, eigenvalues))
     return QuarterCarModes(
         body_frequency_hz=f1,
         wheel_hop_frequency_hz=f2,
@@ -650,6 +645,18 @@ def static_tire_load_n(car: QuarterCar, gravity_m_s2: float = GRAVITY_M_S2) -> f
     return (car.sprung_mass_kg + car.unsprung_mass_kg) * gravity_m_s2
 
 
+def _denominator(m_s: Any, m_us: Any, k_s: Any, k_tr: Any, c_sh: Any, c_t: Any) -> list[Any]:
+    """D(s) = det(M s² + C s + K), coefficients of s⁴ ... s⁰, for floats or arrays alike
+    (lecture slide "Dynamic equations of the two dof system")."""
+    return [
+        m_s * m_us,
+        m_s * (c_sh + c_t) + m_us * c_sh,
+        m_s * (k_s + k_tr) + m_us * k_s + c_sh * c_t,
+        c_sh * k_tr + k_s * c_t,
+        k_s * k_tr,
+    ]
+
+
 def _polynomials(
     m_s: FloatArray,
     m_us: FloatArray,
@@ -662,16 +669,7 @@ def _polynomials(
     acceleration, shape (N, 3, 6), highest power first (see :func:`quarter_car_pole_residue`;
     lecture slide "Dynamic equations of the two dof system")."""
     total = m_s + m_us
-    d = np.stack(
-        [
-            m_s * m_us,
-            m_s * (c_sh + c_t) + m_us * c_sh,
-            m_s * (k_s + k_tr) + m_us * k_s + c_sh * c_t,
-            c_sh * k_tr + k_s * c_t,
-            k_s * k_tr,
-        ],
-        axis=-1,
-    )
+    d = np.stack(_denominator(m_s, m_us, k_s, k_tr, c_sh, c_t), axis=-1)
     zero = np.zeros(d.shape[0])
     numerators = np.stack(  # (N, 3 outputs, 6 coefficients of s⁵ ... s⁰)
         [

@@ -3,7 +3,9 @@
 The earlier revision is checked out into a temporary ``git worktree``; each round runs the
 worker once in a fresh interpreter per tree (the baseline first), so that both trees see the
 same machine, drift and all. The worker prints one JSON object on its last line; its first
-argument is the path of a JSON file holding ``payload``.
+argument is the path of a JSON file holding ``payload``, its second the tree ("baseline" or
+"current"). It runs in its tree's folder with numpy's BLAS on one thread, as every ``olley``
+process does.
 """
 
 from __future__ import annotations
@@ -29,12 +31,16 @@ def short_revision(revision: str) -> str:
     ).stdout.strip()
 
 
-def _measure(tree: Path, script: Path, payload: Path) -> Any:
+ONE_THREAD = {"OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}
+
+
+def _measure(tree: Path, label: str, script: Path, payload: Path) -> Any:
     paths = [tree / "backend", tree / "shared", tree / "frontend", tree]
-    env = {**os.environ, "PYTHONPATH": os.pathsep.join(map(str, paths))}
+    env = {**os.environ, **ONE_THREAD, "PYTHONPATH": os.pathsep.join(map(str, paths))}
     done = subprocess.run(
-        [sys.executable, str(script), str(payload)],
+        [sys.executable, str(script), str(payload), label],
         env=env,
+        cwd=tree,
         capture_output=True,
         text=True,
         check=True,
@@ -58,8 +64,8 @@ def alternate(revision: str, worker: str, rounds: int, payload: Any = None) -> d
             data.write_text(json.dumps(payload))
             runs: dict[str, list[Any]] = {"baseline": [], "current": []}
             for _ in range(rounds):
-                runs["baseline"].append(_measure(baseline, script, data))
-                runs["current"].append(_measure(ROOT, script, data))
+                runs["baseline"].append(_measure(baseline, "baseline", script, data))
+                runs["current"].append(_measure(ROOT, "current", script, data))
         finally:
             subprocess.run(
                 ["git", "worktree", "remove", "--force", str(baseline)], cwd=ROOT, check=False

@@ -24,17 +24,17 @@ ISO 8608 class D random road at 72 km/h, all at the dashboard's 5 ms time step.
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import platform
 import statistics
-import subprocess
 import sys
-import tempfile
 import textwrap
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from benchmarks.baseline import alternate, short_revision
+
 BASELINE_REV = "6d1b478"
 """The last commit before the exact simulation."""
 
@@ -102,43 +102,13 @@ WORKER = textwrap.dedent(
 )
 
 
-def _measure(tree: Path, script: Path) -> dict[str, dict[str, float]]:
-    paths = [tree / "backend", tree / "shared", tree / "frontend", tree]
-    env = {**os.environ, "PYTHONPATH": os.pathsep.join(map(str, paths))}
-    done = subprocess.run(
-        [sys.executable, str(script)], env=env, capture_output=True, text=True, check=True
-    )
-    return json.loads(done.stdout.strip().splitlines()[-1])  # type: ignore[no-any-return]
-
-
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--baseline", default=BASELINE_REV, help="git revision to compare with")
     parser.add_argument("--rounds", type=int, default=5, help="alternating rounds per tree")
     args = parser.parse_args()
-    rev = subprocess.run(
-        ["git", "rev-parse", "--short", args.baseline],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
-        check=True,
-    ).stdout.strip()
-    with tempfile.TemporaryDirectory(prefix="olley-baseline-") as tmp:
-        baseline = Path(tmp) / "tree"
-        subprocess.run(
-            ["git", "worktree", "add", "--detach", "-q", str(baseline), rev], cwd=ROOT, check=True
-        )
-        try:
-            script = Path(tmp) / "worker.py"
-            script.write_text(WORKER)
-            runs: dict[str, list[dict[str, dict[str, float]]]] = {"baseline": [], "current": []}
-            for _ in range(args.rounds):
-                runs["baseline"].append(_measure(baseline, script))
-                runs["current"].append(_measure(ROOT, script))
-        finally:
-            subprocess.run(
-                ["git", "worktree", "remove", "--force", str(baseline)], cwd=ROOT, check=False
-            )
+    rev = short_revision(args.baseline)
+    runs = alternate(rev, WORKER, args.rounds)
     print(
         f"half-car simulation, {rev} (baseline) against the working tree; {args.rounds} "
         f"alternating rounds; {platform.machine()}, {os.cpu_count()} CPUs, Python "

@@ -24,18 +24,19 @@ job) and reports the time from the POST to the result, and the size of the answe
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import platform
 import statistics
-import subprocess
 import sys
 import tempfile
 import textwrap
 import time
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from benchmarks.baseline import alternate, short_revision
+
 BASELINE_REV = "79ed200"
 """The last commit before the batched random response."""
 
@@ -48,7 +49,7 @@ WORKER = textwrap.dedent(
     from olley.physics.quarter_car import QuarterCar
     from olley.physics.road_psd import iso8608_psd
 
-    mode = sys.argv[1]
+    mode = sys.argv[2]
     road = iso8608_psd("C")
     rng = np.random.default_rng(0)
 
@@ -106,26 +107,6 @@ WORKER = textwrap.dedent(
     print(json.dumps(out))
     """
 )
-
-
-def _run(tree: Path, mode: str) -> dict[str, float]:
-    env = {
-        **os.environ,
-        "PYTHONPATH": os.pathsep.join(str(tree / d) for d in ("backend", "shared", "frontend")),
-        "OPENBLAS_NUM_THREADS": "1",
-        "OMP_NUM_THREADS": "1",
-        "MKL_NUM_THREADS": "1",
-    }
-    done = subprocess.run(
-        [sys.executable, "-c", WORKER, mode],
-        env=env,
-        cwd=tree,
-        capture_output=True,
-        text=True,
-        check=True,
-    )
-    result: dict[str, float] = json.loads(done.stdout.strip().splitlines()[-1])
-    return result
 
 
 def _job(designs_per_side: int) -> dict[str, float]:
@@ -192,23 +173,7 @@ def main() -> int:
         f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
         f"Python {platform.python_version()}"
     )
-    with tempfile.TemporaryDirectory() as directory:
-        baseline = Path(directory) / "baseline"
-        subprocess.run(
-            ["git", "worktree", "add", "--detach", str(baseline), args.baseline],
-            cwd=ROOT,
-            check=True,
-            capture_output=True,
-        )
-        try:
-            rows: dict[str, list[dict[str, float]]] = {"baseline": [], "current": []}
-            for _ in range(args.rounds):
-                rows["baseline"].append(_run(baseline, "baseline"))
-                rows["current"].append(_run(ROOT, "current"))
-        finally:
-            subprocess.run(
-                ["git", "worktree", "remove", "--force", str(baseline)], cwd=ROOT, check=False
-            )
+    rows = alternate(short_revision(args.baseline), WORKER, args.rounds)
 
     def median(tree: str, key: str) -> float:
         return statistics.median(r[key] for r in rows[tree])

@@ -15,14 +15,13 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from typing import Any
+from typing import Any, TypeVar
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from olley_shared.schemas.common import FrequencyGrid
-from olley_shared.schemas.full_car import FullCarAxle, FullCarVehicle
+from olley_shared.schemas.full_car import FullCarVehicle
 from olley_shared.schemas.half_car import (
-    Axle,
     BumpRoad,
     HalfCarEquivalentsResponse,
     HalfCarFrequencyResponse,
@@ -57,6 +56,7 @@ from olley_shared.schemas.quarter_car import (
 from olley_shared.schemas.road import Iso8608Model, PsdModel
 from olley_shared.schemas.wheelbase import WheelbaseFilterResponse
 from olley_shared.vocabulary import QuarterCarParameter
+from pydantic import BaseModel
 
 from olley.physics import full_car as core_full_car
 from olley.physics import half_car as core_half_car
@@ -70,6 +70,9 @@ from olley.physics.simulation import HalfCarSimulation
 from olley.physics.wheelbase import WheelbaseFilter
 
 # --- checks ---------------------------------------------------------------------------------
+
+
+VehicleSchema = TypeVar("VehicleSchema", bound=BaseModel)
 
 
 def finite(value: float, name: str) -> float:
@@ -188,6 +191,21 @@ def half_car(vehicle: HalfCarVehicle) -> core_half_car.HalfCar:
     )
 
 
+def full_car(vehicle: FullCarVehicle) -> core_full_car.FullCar:
+    """The core's full car of the schema's."""
+    return core_full_car.FullCar(
+        sprung_mass_kg=vehicle.sprung_mass_kg,
+        pitch_radius_of_gyration_m=vehicle.pitch_radius_of_gyration_m,
+        roll_radius_of_gyration_m=vehicle.roll_radius_of_gyration_m,
+        front_axle_to_cg_m=vehicle.front_axle_to_cg_m,
+        rear_axle_to_cg_m=vehicle.rear_axle_to_cg_m,
+        front_track_m=vehicle.front_track_m,
+        rear_track_m=vehicle.rear_track_m,
+        front=core_full_car.FullCarAxle(**vehicle.front.model_dump()),
+        rear=core_full_car.FullCarAxle(**vehicle.rear.model_dump()),
+    )
+
+
 def psd_model(model: PsdModel) -> core_road_psd.RoadPsd:
     """The core's PSD model of the schema's (chosen by ``kind``)."""
     if isinstance(model, Iso8608Model):
@@ -233,86 +251,38 @@ def road(road_input: RoadInput) -> core_roads.Road:
 # --- core -> responses ----------------------------------------------------------------------
 
 
+def vehicle_out(schema: type[VehicleSchema], car: object) -> VehicleSchema:
+    """The schema's vehicle of the core's, field by field (the core's dataclasses name their
+    fields as the schemas do), every number checked finite, nested axles alike."""
+    values: dict[str, Any] = {}
+    for name, field in schema.model_fields.items():
+        value = getattr(car, name)
+        nested = field.annotation
+        if isinstance(nested, type) and issubclass(nested, BaseModel):
+            values[name] = vehicle_out(nested, value)
+        else:
+            values[name] = finite(value, name)
+    return schema(**values)
+
+
 def quarter_car_vehicle(car: core_quarter_car.QuarterCar) -> QuarterCarVehicle:
     """The schema's quarter car of the core's."""
-    return QuarterCarVehicle(
-        sprung_mass_kg=finite(car.sprung_mass_kg, "sprung_mass_kg"),
-        unsprung_mass_kg=finite(car.unsprung_mass_kg, "unsprung_mass_kg"),
-        spring_rate_n_per_m=finite(car.spring_rate_n_per_m, "spring_rate_n_per_m"),
-        tire_rate_n_per_m=finite(car.tire_rate_n_per_m, "tire_rate_n_per_m"),
-        damping_n_s_per_m=finite(car.damping_n_s_per_m, "damping_n_s_per_m"),
-        tire_damping_n_s_per_m=finite(car.tire_damping_n_s_per_m, "tire_damping_n_s_per_m"),
-    )
+    return vehicle_out(QuarterCarVehicle, car)
 
 
 def pitch_bounce_vehicle_out(vehicle: core_pitch_bounce.PitchBounceVehicle) -> PitchBounceVehicle:
     """The schema's pitch-bounce vehicle of the core's."""
-    return PitchBounceVehicle(
-        sprung_mass_kg=finite(vehicle.sprung_mass_kg, "sprung_mass_kg"),
-        pitch_radius_of_gyration_m=finite(
-            vehicle.pitch_radius_of_gyration_m, "pitch_radius_of_gyration_m"
-        ),
-        front_axle_to_cg_m=finite(vehicle.front_axle_to_cg_m, "front_axle_to_cg_m"),
-        rear_axle_to_cg_m=finite(vehicle.rear_axle_to_cg_m, "rear_axle_to_cg_m"),
-        front_ride_rate_n_per_m=finite(vehicle.front_ride_rate_n_per_m, "front_ride_rate_n_per_m"),
-        rear_ride_rate_n_per_m=finite(vehicle.rear_ride_rate_n_per_m, "rear_ride_rate_n_per_m"),
-    )
-
-
-def _axle(axle: core_half_car.Axle) -> Axle:
-    return Axle(
-        unsprung_mass_kg=finite(axle.unsprung_mass_kg, "unsprung_mass_kg"),
-        spring_rate_n_per_m=finite(axle.spring_rate_n_per_m, "spring_rate_n_per_m"),
-        damping_n_s_per_m=finite(axle.damping_n_s_per_m, "damping_n_s_per_m"),
-        tire_rate_n_per_m=finite(axle.tire_rate_n_per_m, "tire_rate_n_per_m"),
-        tire_damping_n_s_per_m=finite(axle.tire_damping_n_s_per_m, "tire_damping_n_s_per_m"),
-    )
+    return vehicle_out(PitchBounceVehicle, vehicle)
 
 
 def half_car_vehicle(car: core_half_car.HalfCar) -> HalfCarVehicle:
     """The schema's half car of the core's (axle totals)."""
-    return HalfCarVehicle(
-        sprung_mass_kg=finite(car.sprung_mass_kg, "sprung_mass_kg"),
-        pitch_radius_of_gyration_m=finite(
-            car.pitch_radius_of_gyration_m, "pitch_radius_of_gyration_m"
-        ),
-        front_axle_to_cg_m=finite(car.front_axle_to_cg_m, "front_axle_to_cg_m"),
-        rear_axle_to_cg_m=finite(car.rear_axle_to_cg_m, "rear_axle_to_cg_m"),
-        front=_axle(car.front),
-        rear=_axle(car.rear),
-    )
-
-
-def _full_car_axle(axle: core_full_car.FullCarAxle) -> FullCarAxle:
-    return FullCarAxle(
-        unsprung_mass_kg=finite(axle.unsprung_mass_kg, "unsprung_mass_kg"),
-        spring_rate_n_per_m=finite(axle.spring_rate_n_per_m, "spring_rate_n_per_m"),
-        damping_n_s_per_m=finite(axle.damping_n_s_per_m, "damping_n_s_per_m"),
-        tire_rate_n_per_m=finite(axle.tire_rate_n_per_m, "tire_rate_n_per_m"),
-        tire_damping_n_s_per_m=finite(axle.tire_damping_n_s_per_m, "tire_damping_n_s_per_m"),
-        anti_roll_bar_rate_n_m_per_rad=finite(
-            axle.anti_roll_bar_rate_n_m_per_rad, "anti_roll_bar_rate_n_m_per_rad"
-        ),
-    )
+    return vehicle_out(HalfCarVehicle, car)
 
 
 def full_car_vehicle(car: core_full_car.FullCar) -> FullCarVehicle:
     """The schema's full car of the core's (per-wheel axles)."""
-    return FullCarVehicle(
-        sprung_mass_kg=finite(car.sprung_mass_kg, "sprung_mass_kg"),
-        pitch_radius_of_gyration_m=finite(
-            car.pitch_radius_of_gyration_m, "pitch_radius_of_gyration_m"
-        ),
-        roll_radius_of_gyration_m=finite(
-            car.roll_radius_of_gyration_m, "roll_radius_of_gyration_m"
-        ),
-        front_axle_to_cg_m=finite(car.front_axle_to_cg_m, "front_axle_to_cg_m"),
-        rear_axle_to_cg_m=finite(car.rear_axle_to_cg_m, "rear_axle_to_cg_m"),
-        front_track_m=finite(car.front_track_m, "front_track_m"),
-        rear_track_m=finite(car.rear_track_m, "rear_track_m"),
-        front=_full_car_axle(car.front),
-        rear=_full_car_axle(car.rear),
-    )
+    return vehicle_out(FullCarVehicle, car)
 
 
 def half_car_equivalents(result: core_half_car.HalfCarEquivalents) -> HalfCarEquivalentsResponse:

@@ -19,7 +19,6 @@ from olley_shared.schemas.full_car import (
     FullCarRandomRequest,
     FullCarRandomResponse,
     FullCarSimulationRequest,
-    FullCarVehicle,
     FullCarVehicleRequest,
 )
 from olley_shared.schemas.half_car import Axle, HalfCarVehicle
@@ -36,24 +35,9 @@ from olley.physics.roads import ImpulsiveStepError
 from olley.physics.simulation import simulate_full_car
 
 
-def vehicle(body: FullCarVehicle) -> core.FullCar:
-    """The core's full car of the schema's."""
-    return core.FullCar(
-        sprung_mass_kg=body.sprung_mass_kg,
-        pitch_radius_of_gyration_m=body.pitch_radius_of_gyration_m,
-        roll_radius_of_gyration_m=body.roll_radius_of_gyration_m,
-        front_axle_to_cg_m=body.front_axle_to_cg_m,
-        rear_axle_to_cg_m=body.rear_axle_to_cg_m,
-        front_track_m=body.front_track_m,
-        rear_track_m=body.rear_track_m,
-        front=core.FullCarAxle(**body.front.model_dump()),
-        rear=core.FullCarAxle(**body.rear.model_dump()),
-    )
-
-
 def modes(body: FullCarVehicleRequest) -> FullCarModesResponse:
     """``POST /full-car/modes``."""
-    return modes_of(vehicle(body.vehicle))
+    return modes_of(convert.full_car(body.vehicle))
 
 
 def modes_of(car: core.FullCar) -> FullCarModesResponse:
@@ -91,7 +75,7 @@ def modes_of(car: core.FullCar) -> FullCarModesResponse:
 
 def equivalents(body: FullCarVehicleRequest) -> FullCarEquivalentsResponse:
     """``POST /full-car/equivalents``."""
-    result = core.full_car_equivalents(vehicle(body.vehicle))
+    result = core.full_car_equivalents(convert.full_car(body.vehicle))
     half = result.half_car
 
     def axle(a: object) -> Axle:
@@ -113,7 +97,7 @@ def equivalents(body: FullCarVehicleRequest) -> FullCarEquivalentsResponse:
 
 def frequency_response(body: FullCarFrequencyRequest) -> FullCarFrequencyResponse:
     """``POST /full-car/frequency-response``."""
-    return frequency_response_of(vehicle(body.vehicle), body)
+    return frequency_response_of(convert.full_car(body.vehicle), body)
 
 
 def frequency_response_of(
@@ -156,7 +140,7 @@ def frequency_response_of(
 
 def random_response(body: FullCarRandomRequest) -> FullCarRandomResponse:
     """``POST /full-car/random-response``."""
-    return random_response_of(vehicle(body.vehicle), body)
+    return random_response_of(convert.full_car(body.vehicle), body)
 
 
 def random_response_of(car: core.FullCar, body: FullCarRandomRequest) -> FullCarRandomResponse:
@@ -198,7 +182,7 @@ def random_response_of(car: core.FullCar, body: FullCarRandomRequest) -> FullCar
 def simulate(body: FullCarSimulationRequest, max_samples: int) -> dict[str, Any]:
     """``POST /full-car/simulate``, within this server's sample cap."""
     check_samples(body.duration_s, body.time_step_s, max_samples, ("body", "duration_s"))
-    return simulate_of(vehicle(body.vehicle), body)
+    return simulate_of(convert.full_car(body.vehicle), body)
 
 
 def simulate_of(car: core.FullCar, body: FullCarSimulationRequest) -> dict[str, Any]:

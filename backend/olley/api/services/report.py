@@ -303,7 +303,7 @@ class _Design:
 
     @cached_property
     def full_car(self) -> FullCar:
-        return full_car.vehicle(_full_car(self.body).vehicle)
+        return convert.full_car(_full_car(self.body).vehicle)
 
 
 def _quarter_cars(d: _Design) -> dict[str, Any]:

@@ -321,9 +321,10 @@ def _quarter_cars(d: _Design) -> dict[str, Any]:
 
 
 def _parameter_study(d: _Design) -> dict[str, Any]:
-    request = study_request(d.body, d.equivalents_answer)
-    axle = d.body.study.axle if d.body.study is not None else "front"
-    return {"parameter_study": quarter_car.parameter_study_of(d.quarter_car(axle), request)}
+    request = study_request(d.body, d.equivalents_answer)  # refuses a report without a study
+    assert d.body.study is not None
+    car = d.quarter_car(d.body.study.axle)
+    return {"parameter_study": quarter_car.parameter_study_of(car, request)}
 
 
 def _pitch_bounce(d: _Design) -> dict[str, Any]:

@@ -416,3 +416,70 @@ def test_every_422_is_olleys_own_error_body() -> None:
             if error is not None:
                 schema = error["content"]["application/json"]["schema"]
                 assert schema == {"$ref": "#/components/schemas/ErrorResponse"}, (method, path)
+
+
+def _done_job(tmp_path: Path) -> tuple[TestClient, str, dict[str, Any]]:
+    client = app_client(tmp_path)
+    job_id = submit(client, BODY)
+    assert poll(client, job_id)[-1]["state"] == "done"
+    answer = strict_json(client.get(f"/api/v1/jobs/{job_id}/result").content)
+    return client, job_id, answer
+
+
+def test_the_result_as_parquet_is_the_json_answer_as_a_table(tmp_path: Path) -> None:
+    """Reference: the JSON answer of the same job, read back with pyarrow's own reader."""
+    import io
+
+    import pyarrow.parquet as pq
+
+    client, job_id, answer = _done_job(tmp_path)
+    response = client.get(
+        f"/api/v1/jobs/{job_id}/result", headers={"accept": "application/vnd.apache.parquet"}
+    )
+    assert response.status_code == 200
+    assert response.headers["content-type"] == "application/vnd.apache.parquet"
+    table = pq.read_table(io.BytesIO(response.content)).to_pydict()
+    for name, values in answer["designs"].items():
+        assert table[name] == values
+    for name in QUARTER_CAR_FIGURES:
+        assert table[name] == answer[name]  # float64 both ways: equal to the bit
+    front = set(answer["pareto_front"])
+    assert table["pareto_front"] == [i in front for i in range(answer["count"])]
+    assert table["feasible"] == answer["feasible"]
+
+
+def test_a_table_of_two_columns_of_the_front_only(tmp_path: Path) -> None:
+    client, job_id, answer = _done_job(tmp_path)
+    fields = "damping_n_s_per_m,weighted_body_acceleration_rms_m_s2"
+    response = client.get(
+        f"/api/v1/jobs/{job_id}/result?fields={fields}&front_only=true",
+        headers={"accept": "text/csv"},
+    )
+    assert response.status_code == 200, response.text
+    lines = response.text.strip().splitlines()
+    assert lines[0] == fields
+    front = sorted(answer["pareto_front"])
+    assert len(lines) == 1 + len(front)
+    for line, i in zip(lines[1:], front, strict=True):
+        damping, comfort = map(float, line.split(","))
+        assert damping == answer["designs"]["damping_n_s_per_m"][i]
+        assert comfort == answer["weighted_body_acceleration_rms_m_s2"][i]
+
+
+def test_table_options_are_refused_where_they_cannot_apply(tmp_path: Path) -> None:
+    client, job_id, _ = _done_job(tmp_path)
+    url = f"/api/v1/jobs/{job_id}/result"
+    unknown = client.get(f"{url}?fields=nope", headers={"accept": "text/csv"})
+    assert unknown.status_code == 422
+    message = strict_json(unknown.content)["message"]
+    assert message.startswith("query.fields: 'nope' is not a column")
+    assert "weighted_body_acceleration_rms_m_s2" in message and "pareto_front" in message
+    json_front = client.get(f"{url}?front_only=true")
+    assert json_front.status_code == 422
+    assert "text/csv" in strict_json(json_front.content)["message"]
+
+
+def test_the_result_documents_its_three_formats() -> None:
+    spec = create_app().openapi()
+    content = spec["paths"]["/api/v1/jobs/{job_id}/result"]["get"]["responses"]["200"]["content"]
+    assert set(content) == {"application/json", "text/csv", "application/vnd.apache.parquet"}

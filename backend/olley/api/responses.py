@@ -34,6 +34,8 @@ from olley.api.services.csv_text import csv_text
 MediaType = Literal["application/json", "text/csv"]
 JSON: MediaType = "application/json"
 CSV: MediaType = "text/csv"
+PARQUET = "application/vnd.apache.parquet"
+"""Apache Parquet's media type (IANA), for a background sweep's result."""
 
 
 def preferred_media_type(accept: str | None) -> MediaType:
@@ -94,6 +96,15 @@ def _quality(items: Sequence[tuple[str, float]], media_type: str) -> float:
     ranked = [(_specificity(media, media_type), quality) for media, quality in items]
     matching = [item for item in ranked if item[0] >= 0]
     return max(matching)[1] if matching else 0.0
+
+
+def preferred_of(accept: str | None, offered: Sequence[str]) -> str:
+    """The offered type of highest quality for this ``Accept`` header, the first offered on a
+    tie (JSON, the default)."""
+    if not accept or not accept.strip():
+        return offered[0]
+    items = _accept_items(accept)
+    return max(offered, key=lambda media_type: _quality(items, media_type))
 
 
 def acceptable(accept: str | None, offered: Sequence[str]) -> bool:

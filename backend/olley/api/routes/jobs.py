@@ -4,13 +4,21 @@ from __future__ import annotations
 
 from typing import Annotated, Any
 
-from fastapi import APIRouter, HTTPException, Path, Response
+from fastapi import APIRouter, HTTPException, Path, Query, Request, Response
 from olley_shared.schemas.common import ErrorResponse
 from olley_shared.schemas.sweep import HalfCarSweepResponse, JobStatus, QuarterCarSweepResponse
 
-from olley.api.deps import MediaTypeDep, SettingsDep
-from olley.api.responses import CSV, json_response, raw_json_response
+from olley.api.deps import SettingsDep
+from olley.api.responses import (
+    CSV,
+    JSON,
+    PARQUET,
+    json_response,
+    preferred_of,
+    raw_json_response,
+)
 from olley.api.services import sweeps
+from olley.api.services.errors import InputError
 
 router = APIRouter(prefix="/jobs", tags=["design sweeps"])
 
@@ -53,9 +61,14 @@ async def job_status(job_id: JobId, settings: SettingsDep) -> Response:
     response_model=QuarterCarSweepResponse | HalfCarSweepResponse,
     responses={
         200: {
-            "description": "The sweep's answer, as the foreground sweep's: JSON, or CSV with "
-            "`Accept: text/csv`.",
-            "content": {"text/csv": {"schema": {"type": "string"}}},
+            "description": "The sweep's answer, as the foreground sweep's: JSON; or a table, one "
+            "row per design, as CSV (`Accept: text/csv`) or Apache Parquet (`Accept: "
+            "application/vnd.apache.parquet`), of the columns in `fields` and of the Pareto "
+            "front alone with `front_only`.",
+            "content": {
+                "text/csv": {"schema": {"type": "string"}},
+                PARQUET: {"schema": {"type": "string", "format": "binary"}},
+            },
         },
         409: {"model": ErrorResponse, "description": "The job is not done yet (or failed)."},
         **_NOT_FOUND,
@@ -63,8 +76,31 @@ async def job_status(job_id: JobId, settings: SettingsDep) -> Response:
     operation_id="job_result",
     summary="A background sweep's answer",
 )
-def job_result(job_id: JobId, settings: SettingsDep, media: MediaTypeDep) -> Response:
-    """The same answer as the foreground sweep of the same request."""
+def job_result(
+    job_id: JobId,
+    settings: SettingsDep,
+    request: Request,
+    fields: Annotated[
+        str | None,
+        Query(
+            description="Comma-separated columns of the CSV or Parquet table (swept parameters, "
+            "figures, pareto_front, feasible), in that order; default all.",
+            examples=["damping_n_s_per_m,weighted_body_acceleration_rms_m_s2"],
+        ),
+    ] = None,
+    front_only: Annotated[
+        bool, Query(description="Only the designs of the Pareto front (CSV or Parquet).")
+    ] = False,
+) -> Response:
+    """The same answer as the foreground sweep of the same request; a table (CSV, Parquet) can
+    hold some columns only, or the Pareto front only."""
+    media = preferred_of(request.headers.get("accept"), (JSON, CSV, PARQUET))
+    if media == JSON and (fields is not None or front_only):
+        raise InputError(
+            ("query", "fields" if fields is not None else "front_only"),
+            "fields and front_only cut the CSV or Parquet table; ask for it with Accept: "
+            f"text/csv or Accept: {PARQUET}",
+        )
     found = sweeps.job_result(settings, job_id)
     if found is None:
         raise _missing(job_id)
@@ -75,8 +111,13 @@ def job_result(job_id: JobId, settings: SettingsDep, media: MediaTypeDep) -> Res
             detail=f"job {job_id!r} is {found.state}, not done: no result",
             headers={"Retry-After": str(POLL_AFTER_S)} if waiting else None,
         )
+    columns = None if fields is None else [name.strip() for name in fields.split(",")]
     if media == CSV:
-        return Response(content=found.csv(), media_type="text/csv; charset=utf-8")
+        return Response(
+            content=found.csv(columns, front_only), media_type="text/csv; charset=utf-8"
+        )
+    if media == PARQUET:
+        return Response(content=found.parquet(columns, front_only), media_type=PARQUET)
     return raw_json_response(found.content())
 
 

@@ -10,11 +10,14 @@ from the saved result, so both are the same.
 
 from __future__ import annotations
 
+import io
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any, cast
 
 import numpy as np
+import pyarrow as pa
+import pyarrow.parquet as pq
 from numpy.typing import NDArray
 from olley_shared.schemas.sweep import (
     HalfCarSweepRequest,
@@ -182,10 +185,19 @@ def answer(figures: Sequence[str], result: core_sweeps.SweepResult) -> dict[str,
     return out
 
 
-def csv_answer(figures: Sequence[str], result: core_sweeps.SweepResult) -> str:
-    """One row per design: the swept parameters, every figure, on the Pareto front (1/0), and
-    feasible (1/0) when the request has constraints."""
-    columns: dict[str, Sequence[Any]] = {
+def table(
+    figures: Sequence[str],
+    result: core_sweeps.SweepResult,
+    fields: Sequence[str] | None = None,
+    front_only: bool = False,
+) -> dict[str, list[Any]]:
+    """The answer as a table, one row per design: the swept parameters, every figure, on the
+    Pareto front (bool), and feasible (bool) when the request has constraints.
+
+    ``fields`` keeps those columns only, in that order (an unknown name is an InputError that
+    lists the columns); ``front_only`` keeps the designs of the Pareto front only.
+    """
+    columns: dict[str, list[Any]] = {
         name: _design_values(name, values.tolist()) for name, values in result.designs.items()
     }
     for name in figures:
@@ -195,12 +207,33 @@ def csv_answer(figures: Sequence[str], result: core_sweeps.SweepResult) -> str:
     columns["pareto_front"] = on_front.tolist()
     if result.feasible is not None:
         columns["feasible"] = result.feasible.tolist()
-    return csv_text(columns)
+    if fields is not None:
+        unknown = [name for name in fields if name not in columns]
+        if unknown or not fields:
+            raise InputError(
+                ("query", "fields"),
+                f"{', '.join(map(repr, unknown)) or 'nothing'} is not a column; the columns "
+                f"are: {', '.join(columns)}",
+            )
+        columns = {name: columns[name] for name in fields}
+    if front_only:
+        rows = sorted(result.pareto_front)
+        columns = {name: [values[i] for i in rows] for name, values in columns.items()}
+    return columns
+
+
+def parquet_bytes(columns: Mapping[str, Sequence[Any]]) -> bytes:
+    """An Apache Parquet file of the table's columns (numbers as float64, booleans as bool,
+    ISO 8608 classes as strings), zstd-compressed."""
+    sink = io.BytesIO()
+    pq.write_table(pa.table(dict(columns)), sink, compression="zstd")
+    return sink.getvalue()
 
 
 @dataclass(frozen=True)
 class SweepAnswer:
-    """A finished sweep, to be written as JSON (:meth:`content`) or CSV (:meth:`csv`)."""
+    """A finished sweep, to be written as JSON (:meth:`content`), or as a table (:meth:`csv`,
+    :meth:`parquet`) of some columns or of the Pareto front alone."""
 
     figures: tuple[str, ...]
     result: core_sweeps.SweepResult
@@ -208,8 +241,11 @@ class SweepAnswer:
     def content(self) -> dict[str, Any]:
         return answer(self.figures, self.result)
 
-    def csv(self) -> str:
-        return csv_answer(self.figures, self.result)
+    def csv(self, fields: Sequence[str] | None = None, front_only: bool = False) -> str:
+        return csv_text(table(self.figures, self.result, fields, front_only))
+
+    def parquet(self, fields: Sequence[str] | None = None, front_only: bool = False) -> bytes:
+        return parquet_bytes(table(self.figures, self.result, fields, front_only))
 
 
 def sweep(body: SweepRequest, settings: Settings) -> SweepAnswer | JobAccepted:

@@ -137,13 +137,17 @@ def _design_values(name: str, values: Sequence[float]) -> list[Any]:
     return [float(v) for v in values]
 
 
-def _finite(values: FloatArray, name: str) -> list[float]:
+def _require_finite(values: NDArray[Any], name: str) -> NDArray[Any]:
     if not np.all(np.isfinite(values)):
         raise ValueError(
             f"{name}: not representable in double precision for some designs; use less extreme "
             "values"
         )
-    return [float(v) for v in values.tolist()]
+    return values
+
+
+def _finite(values: FloatArray, name: str) -> list[float]:
+    return [float(v) for v in _require_finite(values, name).tolist()]
 
 
 def answer(figures: Sequence[str], result: core_sweeps.SweepResult) -> dict[str, Any]:
@@ -190,39 +194,43 @@ def table(
     result: core_sweeps.SweepResult,
     fields: Sequence[str] | None = None,
     front_only: bool = False,
-) -> dict[str, list[Any]]:
+) -> dict[str, NDArray[Any]]:
     """The answer as a table, one row per design: the swept parameters, every figure, on the
-    Pareto front (bool), and feasible (bool) when the request has constraints.
+    Pareto front (bool), and feasible (bool) when the request has constraints; numpy columns
+    (ISO 8608 classes as strings).
 
     ``fields`` keeps those columns only, in that order (an unknown name is an InputError that
-    lists the columns); ``front_only`` keeps the designs of the Pareto front only.
+    lists the columns); ``front_only`` keeps the designs of the Pareto front only. Both cut
+    the table before any column is converted, so two columns of the front cost little.
     """
-    columns: dict[str, list[Any]] = {
-        name: _design_values(name, values.tolist()) for name, values in result.designs.items()
-    }
-    for name in figures:
-        columns[name] = _finite(result.figures[name], name)
-    on_front = np.zeros(len(result.figures[figures[0]]), dtype=bool)
+    count = len(result.figures[figures[0]])
+    on_front = np.zeros(count, dtype=bool)
     on_front[result.pareto_front] = True
-    columns["pareto_front"] = on_front.tolist()
+    sources: dict[str, Any] = {**result.designs, **{name: result.figures[name] for name in figures}}
+    sources["pareto_front"] = on_front
     if result.feasible is not None:
-        columns["feasible"] = result.feasible.tolist()
-    if fields is not None:
-        unknown = [name for name in fields if name not in columns]
-        if unknown or not fields:
-            raise InputError(
-                ("query", "fields"),
-                f"{', '.join(map(repr, unknown)) or 'nothing'} is not a column; the columns "
-                f"are: {', '.join(columns)}",
-            )
-        columns = {name: columns[name] for name in fields}
-    if front_only:
-        rows = sorted(result.pareto_front)
-        columns = {name: [values[i] for i in rows] for name, values in columns.items()}
+        sources["feasible"] = result.feasible
+    names = list(sources) if fields is None else list(fields)
+    unknown = [name for name in names if name not in sources]
+    if unknown or not names:
+        raise InputError(
+            ("query", "fields"),
+            f"{', '.join(map(repr, unknown)) or 'nothing'} is not a column; the columns are: "
+            f"{', '.join(sources)}",
+        )
+    rows = np.asarray(sorted(result.pareto_front), dtype=np.intp) if front_only else slice(None)
+    columns: dict[str, NDArray[Any]] = {}
+    for name in names:
+        values = np.asarray(sources[name])[rows]
+        if name == ROAD_CLASS_PARAMETER:
+            values = np.asarray(ROAD_CLASSES, dtype=object)[np.rint(values).astype(np.intp)]
+        elif values.dtype.kind == "f":
+            values = _require_finite(values, name)
+        columns[name] = values
     return columns
 
 
-def parquet_bytes(columns: Mapping[str, Sequence[Any]]) -> bytes:
+def parquet_bytes(columns: Mapping[str, NDArray[Any]]) -> bytes:
     """An Apache Parquet file of the table's columns (numbers as float64, booleans as bool,
     ISO 8608 classes as strings), zstd-compressed."""
     sink = io.BytesIO()
@@ -242,7 +250,8 @@ class SweepAnswer:
         return answer(self.figures, self.result)
 
     def csv(self, fields: Sequence[str] | None = None, front_only: bool = False) -> str:
-        return csv_text(table(self.figures, self.result, fields, front_only))
+        columns = table(self.figures, self.result, fields, front_only)
+        return csv_text({name: values.tolist() for name, values in columns.items()})
 
     def parquet(self, fields: Sequence[str] | None = None, front_only: bool = False) -> bytes:
         return parquet_bytes(table(self.figures, self.result, fields, front_only))

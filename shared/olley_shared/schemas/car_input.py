@@ -44,6 +44,9 @@ PRESET_DESCRIPTION = (
 
 
 def _car_of(data: dict[str, Any], model: PresetModel, legacy: frozenset[str]) -> dict[str, Any]:
+    # a null vehicle or preset is an absent one (a client that sends every key, null or not)
+    data = {key: value for key, value in data.items() if key not in ("vehicle", "preset")
+            or value is not None}  # fmt: skip
     top_level = {key: data[key] for key in legacy if key in data}
     given = [
         name

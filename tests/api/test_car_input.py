@@ -136,10 +136,9 @@ def test_the_presets_say_their_aliases_and_models(presets: list[dict[str, Any]])
         assert item["models"] == expected
 
 
-def test_a_null_preset_or_vehicle_is_an_absent_one(client: TestClient) -> None:
+def test_a_null_preset_is_an_absent_one(client: TestClient) -> None:
     path = "/api/v1/quarter-car/frequency-response"
     vehicle = next(c for c in CAR_CASES if c.path == path).body["vehicle"]
     written = post_ok(client, path, {"vehicle": vehicle})
     assert post_ok(client, path, {"vehicle": vehicle, "preset": None}) == written
-    by_key = post_ok(client, path, {"vehicle": None, "preset": "sedan"})
-    assert by_key == post_ok(client, path, {"preset": "sedan"})
+    assert client.post(path, json={"vehicle": None, "preset": "sedan"}).status_code == 422

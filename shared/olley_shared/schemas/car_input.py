@@ -44,9 +44,8 @@ PRESET_DESCRIPTION = (
 
 
 def _car_of(data: dict[str, Any], model: PresetModel, legacy: frozenset[str]) -> dict[str, Any]:
-    # a null vehicle or preset is an absent one (a client that sends every key, null or not)
-    data = {key: value for key, value in data.items() if key not in ("vehicle", "preset")
-            or value is not None}  # fmt: skip
+    if "preset" in data and data["preset"] is None:  # null, as a client sends an unset key
+        data = {key: value for key, value in data.items() if key != "preset"}
     top_level = {key: data[key] for key in legacy if key in data}
     given = [
         name
@@ -96,7 +95,7 @@ class CarRequest(ApiModel):
         schema = handler.resolve_ref_schema(handler(core_schema))
         properties = schema.setdefault("properties", {})
         properties["preset"] = {
-            "type": "string",
+            "anyOf": [{"type": "string"}, {"type": "null"}],
             "title": "Preset",
             "description": PRESET_DESCRIPTION,
         }

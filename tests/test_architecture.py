@@ -22,7 +22,7 @@ RULES: dict[str, tuple[str, ...]] = {
     "olley.physics": ("olley.", "olley_shared.schemas", "olley_ui", "pydantic", *WEB),
     # vehicles: core objects with their sources, no schemas, no web layer
     "olley.vehicles": ("olley.api", "olley.lecture", "olley_shared.schemas", "olley_ui",
-                       "pydantic", *WEB),
+                       "pydantic", "viser", *WEB),
     # the lecture's figures come from the core, not from the web layer
     "olley.lecture": ("olley.api", "olley_ui", *WEB),
     # services: request model -> core -> answer model; no HTTP
@@ -94,11 +94,10 @@ def _rule_of(module: str) -> str | None:
     return max(owners, key=len) if owners else None
 
 
-def test_every_rule_names_a_package_that_exists_or_is_planned() -> None:
+def test_every_rule_names_a_package_that_exists() -> None:
     names = {_module_name(p) for p in _modules()}
     for package in RULES:
-        if package != "olley.vehicles":
-            assert package in names, package
+        assert package in names, package
 
 
 @pytest.mark.parametrize("path", _modules(), ids=lambda p: _module_name(p))

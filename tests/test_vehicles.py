@@ -2,14 +2,12 @@
 
 from __future__ import annotations
 
-import ast
 import dataclasses
 import json
 import pkgutil
 import subprocess
 import sys
 from collections.abc import Iterator
-from pathlib import Path
 
 import olley.vehicles
 import pytest
@@ -27,7 +25,6 @@ from olley_shared.schemas.quarter_car import LECTURE_QUARTER_CAR
 from tests.api.conftest import TestClient, strict_json
 
 FORBIDDEN = ("fastapi", "starlette", "pydantic", "viser", "httpx", "uvicorn")
-VEHICLES_DIR = Path(olley.vehicles.__file__).parent
 
 
 def _module_names() -> list[str]:
@@ -61,20 +58,6 @@ def test_the_walk_finds_the_modules() -> None:
     names = _module_names()
     for expected in ("olley.vehicles.preset", "olley.vehicles.lecture", "olley.vehicles.typical"):
         assert expected in names
-
-
-@pytest.mark.parametrize("path", sorted(VEHICLES_DIR.rglob("*.py")), ids=lambda p: p.name)
-def test_no_import_statement_of_the_web_stack(path: Path) -> None:
-    # Static check, imports inside functions included.
-    tree = ast.parse(path.read_text(encoding="utf-8"), filename=str(path))
-    found: list[str] = []
-    for node in ast.walk(tree):
-        if isinstance(node, ast.Import):
-            found += [alias.name for alias in node.names]
-        elif isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
-            found.append(node.module)
-    bad = sorted({name for name in found if _web(name) or name.startswith("olley_shared.schemas")})
-    assert not bad, f"{path.name} imports {bad}"
 
 
 def test_importing_every_module_loads_neither_pydantic_nor_the_api() -> None:

@@ -30,7 +30,10 @@ def test_the_answer_is_the_recorded_one(client: Any, recorded: dict[str, Any]) -
     case = g.Case(**{k: recorded[k] for k in ("method", "path", "example", "body", "accept")})
     status, answer = g.call(client, case)
     assert status == recorded["status"], answer
-    found = g.differences(recorded["answer"], answer)
+    expected = recorded["answer"]
+    if case.accept == "text/csv":
+        expected, answer = g.csv_columns(expected), g.csv_columns(answer)
+    found = g.differences(expected, answer)
     assert not found, "\n".join(found[:20])
 
 

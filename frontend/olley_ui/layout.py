@@ -42,7 +42,7 @@ PLAYBACK_SPEEDS: Final[dict[str, float]] = {
 CURVE_KINDS: Final[dict[str, str]] = {
     "Body transmissibility |Z1/Z0|": "body_transmissibility",
     "Wheel transmissibility |Z2/Z0|": "wheel_transmissibility",
-    "Suspension travel |Z1−Z2|/|Z0|": "suspension_travel",
+    "Suspension travel |Z1−Z2|/|Z0|": "suspension_travel_m_per_m",
     "Dynamic tire load [kN/m]": "dynamic_tire_load_n_per_m",
 }
 CLASS_LABELS: Final[dict[str, str]] = {

@@ -87,7 +87,7 @@ def draw_frequency(gui: Gui, answer: Answer) -> None:
     for key, attr in (
         ("body", "body_transmissibility"),
         ("wheel", "wheel_transmissibility"),
-        ("travel", "suspension_travel"),
+        ("travel", "suspension_travel_m_per_m"),
     ):
         gui.charts[key].update(
             ff.frequency_hz,

@@ -134,10 +134,67 @@ FULL_CAR_SIGNAL_NAMES: Final[tuple[str, ...]] = (
     *(f"{corner}_wheel_m" for corner in FULL_CAR_CORNERS),
     *(f"{corner}_suspension_travel_m" for corner in FULL_CAR_CORNERS),
     *(f"{corner}_tire_force_n" for corner in FULL_CAR_CORNERS),
+    "body_acceleration_m_s2",
+    "front_body_acceleration_m_s2",
+    "rear_body_acceleration_m_s2",
+    *(f"{corner}_body_acceleration_m_s2" for corner in FULL_CAR_CORNERS),
 )
 """The simulated signals of the full car: the body, the four wheels, each corner's travel and
-dynamic tire force (compression positive)."""
+dynamic tire force (compression positive), then the body's vertical acceleration at the CG, over
+the middle of each axle and over each wheel."""
 
 Tracks = Literal["both", "left", "right"]
 """Which wheels a simulated road is under: both tracks, or the left or the right wheels only (the
 other track flat)."""
+
+
+RENAMED_FIELDS: Final[dict[str, str]] = {
+    "suspension_travel": "suspension_travel_m_per_m",
+    "tire_deflection": "tire_deflection_m_per_m",
+    "body_acceleration": "body_acceleration_m_s2_per_m",
+    "front_suspension_travel": "front_suspension_travel_m_per_m",
+    "rear_suspension_travel": "rear_suspension_travel_m_per_m",
+    **{f"{c}_suspension_travel": f"{c}_suspension_travel_m_per_m" for c in FULL_CAR_CORNERS},
+    "body_acceleration_psd": "body_acceleration_psd_m2_s4_per_hz",
+    "suspension_travel_psd": "suspension_travel_psd_m2_per_hz",
+    "dynamic_tire_load_psd": "dynamic_tire_load_psd_n2_per_hz",
+    "rear_suspension_travel_psd": "rear_suspension_travel_psd_m2_per_hz",
+    "rear_dynamic_tire_load_psd": "rear_dynamic_tire_load_psd_n2_per_hz",
+}
+"""Answer fields renamed to carry their unit, old name → new name. The old name stays in the
+answers, marked deprecated in the schema and holding the same values, for one release."""
+
+UNIT_SUFFIXES: Final[tuple[str, ...]] = (
+    "m", "s", "h", "hz", "n", "kg", "w", "rad", "deg",
+    "m2", "m3", "kg_m2", "m_s", "m_s2", "rad_s", "rad_s2", "m_s1_75",
+    "per_m", "per_s2", "n_per_m", "n_s_per_m", "n_m_per_rad", "rad_per_m", "cycles_per_m",
+    "m_per_m", "m_per_s2", "m_s2_per_m", "n_per_m3", "m2_s", "m2_per_hz", "n2_per_hz",
+    "m2_s4_per_hz",
+)  # fmt: skip
+"""The unit suffixes of numeric field names, SI: ``_m_s2`` is m/s², ``_n_s_per_m`` N·s/m,
+``_m_per_m`` m per metre of road, ``_m2_s4_per_hz`` (m/s²)²/Hz, ``_m_s1_75`` m/s^1.75 (VDV)."""
+
+DIMENSIONLESS_SUFFIXES: Final[tuple[str, ...]] = (
+    "transmissibility", "ratio", "gain", "share", "fraction", "probability", "crest_factor",
+    "exponent",
+)  # fmt: skip
+"""Names ending so are ratios of like quantities, [-] (a transmissibility is m per m)."""
+
+DIMENSIONLESS_NAMES: Final[frozenset[str]] = frozenset(
+    {
+        "p1", "p2",  # a road PSD's slopes
+        "count", "index", "iterations", "harmonics", "order", "points", "rule", "seed",
+        "progress", "loc", "pareto_front", "feasible_pareto_front",  # counts and indices
+    }
+)  # fmt: skip
+"""Numeric fields without a unit: slopes, counts, indices, a job's progress in [0, 1]."""
+
+UNIT_BY_CONTEXT: Final[frozenset[str]] = frozenset(
+    {
+        "minimum", "maximum", "min", "max",  # a signal's or a figure's, named by its key
+        "value", "values",  # a peak's (its curve's unit), a study's (its parameter's)
+        "design", "designs", "figures",  # keyed by unit-bearing field names
+        *FULL_CAR_CORNERS,  # a corner figure, in the unit of the field that holds it
+    }
+)  # fmt: skip
+"""Numeric fields whose unit is that of the name that holds or keys them."""

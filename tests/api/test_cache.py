@@ -81,17 +81,20 @@ def test_refusals_and_sweeps_are_not_kept() -> None:
 
 
 def test_the_least_recently_used_answer_goes_first() -> None:
-    # Each 50-point answer is some 8.5 kB: a 40 kB cache keeps four, and an answer larger than
-    # a quarter of the cache is not kept at all.
-    with _client(response_cache_bytes=40_000) as client:
-        bodies = [{**BODY, "points": 50 + k} for k in range(6)]
+    # A cache of 4.4 times the largest of six 50- to 55-point answers keeps four of them (each
+    # below a quarter of it), and an answer larger than a quarter of the cache is not kept.
+    bodies = [{**BODY, "points": 50 + k} for k in range(6)]
+    with _client(response_cache_bytes=0) as plain:
+        sizes = [len(plain.post(FREQUENCY, json=body).content) for body in bodies]
+    room = int(4.4 * max(sizes))
+    with _client(response_cache_bytes=room) as client:
         for body in bodies:
             client.post(FREQUENCY, json=body)
         cache = _cache(client)
-        assert cache._bytes <= 40_000 and len(cache._answers) == 4
+        assert cache._bytes <= room and len(cache._answers) == 4
         assert client.post(FREQUENCY, json=bodies[-1]).headers["x-olley-cache"] == "hit"
         assert client.post(FREQUENCY, json=bodies[0]).headers["x-olley-cache"] == "miss"
         large = client.post(FREQUENCY, json={**BODY, "points": 400})
-        assert len(large.content) > 10_000
+        assert len(large.content) > room / 4
         again = client.post(FREQUENCY, json={**BODY, "points": 400})
         assert again.headers["x-olley-cache"] == "miss"

@@ -22,10 +22,11 @@ DAMPED = {**LECTURE_QUARTER_CAR, "damping_n_s_per_m": 7580.0, "tire_damping_n_s_
 CURVES = (
     "body_transmissibility",
     "wheel_transmissibility",
-    "suspension_travel",
-    "tire_deflection",
-    "body_acceleration",
+    "suspension_travel_m_per_m",
+    "tire_deflection_m_per_m",
+    "body_acceleration_m_s2_per_m",
 )
+OLD_NAMES = ("suspension_travel", "tire_deflection", "body_acceleration")  # deprecated aliases
 
 
 def test_modes_reproduce_the_lecture(client: TestClient) -> None:
@@ -72,16 +73,16 @@ def test_frequency_response_matches_the_core(client: TestClient, spacing: str) -
     assert data.frequency_hz[0] == 0.3 and data.frequency_hz[-1] == 25.0
     core = quarter_car_response(QuarterCar(**DAMPED), grid)
     # Same numbers as the core (JSON round-trips float64 exactly): rtol 1e-12.
-    for name, values in (
-        ("body_transmissibility", core.body),
-        ("wheel_transmissibility", core.wheel),
-        ("suspension_travel", core.suspension_travel),
-        ("tire_deflection", core.tire_deflection),
-        ("body_acceleration", core.body_acceleration),
+    for name, phase, values in (
+        ("body_transmissibility", "body_transmissibility", core.body),
+        ("wheel_transmissibility", "wheel_transmissibility", core.wheel),
+        ("suspension_travel_m_per_m", "suspension_travel", core.suspension_travel),
+        ("tire_deflection_m_per_m", "tire_deflection", core.tire_deflection),
+        ("body_acceleration_m_s2_per_m", "body_acceleration", core.body_acceleration),
     ):
         np.testing.assert_allclose(getattr(data, name), np.abs(values), rtol=1e-12)
         np.testing.assert_allclose(
-            getattr(data, f"{name}_phase_deg"), np.degrees(np.unwrap(np.angle(values))), atol=1e-9
+            getattr(data, f"{phase}_phase_deg"), np.degrees(np.unwrap(np.angle(values))), atol=1e-9
         )
     np.testing.assert_allclose(
         data.dynamic_tire_load_n_per_m, np.abs(core.dynamic_tire_load), rtol=1e-12
@@ -112,9 +113,12 @@ def test_frequency_response_csv(client: TestClient) -> None:
     header = response.text.splitlines()[0].split(",")
     assert header[0] == "frequency_hz"
     assert {*CURVES, "dynamic_tire_load_n_per_m", "dynamic_tire_load_phase_deg"} <= set(header)
+    assert not set(OLD_NAMES) & set(header)  # CSV headers carry the unit-bearing names only
     json_data = post_ok(
         client, "/api/v1/quarter-car/frequency-response", {"vehicle": DAMPED, "points": 11}
     )
+    for old, new in zip(OLD_NAMES, CURVES[2:], strict=True):  # JSON keeps the old names
+        assert json_data[old] == json_data[new]
     np.testing.assert_array_equal(
         [float(r["body_transmissibility"]) for r in rows], json_data["body_transmissibility"]
     )

@@ -26,6 +26,7 @@ with warnings.catch_warnings():
 
 from olley.api.config import Settings
 from olley.api.main import create_app
+from olley_shared.vocabulary import RENAMED_FIELDS
 
 GOLDEN = Path(__file__).with_name("answers.json.gz")
 PREFIX = "/api/v1"
@@ -116,6 +117,16 @@ def _number(text: str) -> float | None:
         return float(text)
     except ValueError:
         return None
+
+
+def csv_columns(rows: list[list[str]]) -> dict[str, list[str]]:
+    """A CSV answer (rows of cells, a header first) as its columns by name, a renamed column
+    (:data:`RENAMED_FIELDS`) under its new name: a CSV may gain columns, and its headers took
+    their units, but no column's values may change."""
+    header, *body = rows
+    return {
+        RENAMED_FIELDS.get(name, name): [row[i] for row in body] for i, name in enumerate(header)
+    }
 
 
 def differences(expected: Any, got: Any, where: str = "") -> list[str]:

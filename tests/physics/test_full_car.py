@@ -366,6 +366,9 @@ def test_a_road_under_both_tracks_is_the_half_cars_simulation() -> None:
         (full.signals["pitch_rad"], half.pitch_rad),
         (full.signals["front_right_suspension_travel_m"], half.front_suspension_travel_m),
         (2 * full.signals["rear_left_tire_force_n"], half.rear_tire_force_n),
+        (full.signals["body_acceleration_m_s2"], half.body_acceleration_m_s2),
+        (full.signals["front_right_body_acceleration_m_s2"], half.front_body_acceleration_m_s2),
+        (full.signals["rear_body_acceleration_m_s2"], half.rear_body_acceleration_m_s2),
     ]
     for got, expected in pairs:
         assert np.max(np.abs(got - expected)) <= 1e-9 * np.max(np.abs(expected))
@@ -416,7 +419,7 @@ def _flat(x: float) -> tuple[float, float]:
 def _reference_drive(left: Profile, right: Profile, speed: float, step: float) -> np.ndarray:
     """``scipy.integrate.solve_ivp`` (max step 20 µs) of M q̈ + C q̇ + K q = K_0 z_0 + C_0 ż_0 with
     M, C, K written in this module, the roads continuous under each track, the rear wheels L
-    behind: q at t = 0, step, ... 2 s, from rest."""
+    behind: q, q̇ and q̈ (rows 0-6, 7-13 and 14-20) at t = 0, step, ... 2 s, from rest."""
     m, k = _reference_mk(CAR)
     c = _reference_c(CAR)
     kt = np.array([CAR.front.tire_rate_n_per_m] * 2 + [CAR.rear.tire_rate_n_per_m] * 2)
@@ -437,7 +440,10 @@ def _reference_drive(left: Profile, right: Profile, speed: float, step: float) -
     solution = solve_ivp(
         rhs, (0, 2.0), np.zeros(14), t_eval=times, max_step=2e-5, rtol=1e-10, atol=1e-12
     )
-    result: np.ndarray = solution.y
+    accelerations = np.array(
+        [rhs(t, y)[7:] for t, y in zip(solution.t, solution.y.T, strict=True)]
+    ).T
+    result: np.ndarray = np.concatenate([solution.y, accelerations])
     return result
 
 
@@ -450,6 +456,32 @@ def test_a_left_bump_against_solve_ivp_on_the_continuous_road() -> None:
     for index, name in ((2, "roll_rad"), (0, "bounce_m"), (3, "front_left_wheel_m")):
         expected = reference[index]
         assert np.max(np.abs(got.signals[name] - expected)) <= 1e-6 * np.max(np.abs(expected))
+
+
+@pytest.mark.slow
+def test_body_accelerations_against_solve_ivp() -> None:
+    """A left bump: the body's vertical acceleration at the CG, over each axle, over each wheel
+    and at a seat, z̈ − x θ̈ + y φ̈ with (x, y) the points written here and z̈, θ̈, φ̈ the
+    right-hand side of :func:`_reference_drive`, within 1e-6 of each signal's peak."""
+    reference = _reference_drive(_cosine(2.0, 0.5, 0.025), _flat, 10.0, 0.02)
+    seat = (0.3, 0.4)
+    got = simulate_full_car(CAR, BUMP, 10.0, 2.0, "left", time_step_s=0.02, seat_position_m=seat)
+    l_f, l_r = CAR.front_axle_to_cg_m, CAR.rear_axle_to_cg_m
+    t_f, t_r = CAR.front_track_m / 2, CAR.rear_track_m / 2
+    points = {
+        "body_acceleration_m_s2": (0.0, 0.0),
+        "front_body_acceleration_m_s2": (l_f, 0.0),
+        "rear_body_acceleration_m_s2": (-l_r, 0.0),
+        "front_left_body_acceleration_m_s2": (l_f, t_f),
+        "front_right_body_acceleration_m_s2": (l_f, -t_f),
+        "rear_left_body_acceleration_m_s2": (-l_r, t_r),
+        "rear_right_body_acceleration_m_s2": (-l_r, -t_r),
+        "seat_acceleration_m_s2": seat,
+    }
+    for name, (x, y) in points.items():
+        expected = reference[14] - x * reference[15] + y * reference[16]
+        assert np.max(np.abs(got.signals[name] - expected)) <= 1e-6 * np.max(np.abs(expected))
+        assert got.extremes[name].maximum >= np.max(expected) - 1e-9, name
 
 
 @pytest.mark.slow

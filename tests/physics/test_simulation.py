@@ -48,6 +48,9 @@ SIGNALS = (
     "rear_suspension_travel_m",
     "front_tire_force_n",
     "rear_tire_force_n",
+    "body_acceleration_m_s2",
+    "front_body_acceleration_m_s2",
+    "rear_body_acceleration_m_s2",
 )
 
 
@@ -101,8 +104,16 @@ def _reference(
     start: float = 0.0,
 ) -> dict[str, NDArray[np.float64]]:
     """Every signal at ``times`` (the road's velocity as its left limit), by DOP853 at rtol
-    1e-12 on ẋ = A x + B (z0, ż0) with the continuous road under both wheels."""
+    1e-12 on ẋ = A x + B (z0, ż0) with the continuous road under both wheels; the body's
+    accelerations are the right-hand side's z̈ and θ̈, taken to the CG, the front axle
+    (z̈ − l_f θ̈) and the rear axle (z̈ + l_r θ̈)."""
     a, b, c, d = half_car_state_space(car)
+    points = np.array([[1.0, 0.0], [1.0, -car.front_axle_to_cg_m], [1.0, car.rear_axle_to_cg_m]])
+
+    def signals(state: NDArray[np.float64], road_in: NDArray[np.float64]) -> NDArray[np.float64]:
+        rates = a @ state + b @ road_in
+        return np.concatenate([c[:8] @ state + d[:8] @ road_in, points @ rates[4:6]])
+
     wheels = np.array([start, start - car.wheelbase_m])
     t_end = float(times[-1])
     cuts = {float((k - w) / speed) for w in wheels for k in _kinks(road)}
@@ -113,7 +124,7 @@ def _reference(
         return np.concatenate([z, speed * dz])
 
     x = _equilibrium(car, _road_and_slope(road, wheels)[0])
-    out = np.empty((times.size, 8))
+    out = np.empty((times.size, len(SIGNALS)))
     for lo, hi in itertools.pairwise(edges):
         mid = 0.5 * (lo + hi)
         inside = times[(times > lo) & (times <= hi)]
@@ -139,10 +150,10 @@ def _reference(
             where = np.flatnonzero(times == t)
             if where.size:  # the road as sampled, its velocity just before t
                 z, dz = _road_and_slope(road, wheels + speed * t)[0], u(t, -1e-9)[2:]
-                out[where] = c[:8] @ state + d[:8] @ np.concatenate([z, dz])
+                out[where] = signals(state, np.concatenate([z, dz]))
         x = sol.y[:, -1]
     z0 = _road_and_slope(road, wheels)[0]
-    out[times == 0.0] = c[:8] @ _equilibrium(car, z0) + d[:8] @ np.concatenate([z0, [0.0, 0.0]])
+    out[times == 0.0] = signals(_equilibrium(car, z0), np.concatenate([z0, [0.0, 0.0]]))
     return {name: out[:, k] for k, name in enumerate(SIGNALS)}
 
 
@@ -407,11 +418,14 @@ def test_sine_steady_state_matches_frequency_response() -> None:
     # and the same delayed by L/V at the rear: in steady state each output is
     # Re(H(ω) a e^{j(ωt − π/2)}) with H from half_car_response. Transients decay like
     # e^{−1.1 t} (slowest mode), ~3e-7 after 14 s; the road is integrated as the sine itself
-    # exactly, so amplitude and phase agree to 1e-5.
+    # exactly, so amplitude and phase agree to 1e-5. The body's accelerations are −ω² times its
+    # points' displacements Z − x Θ; the seat's is the response's own seat acceleration.
     amplitude, wavelength, speed = 0.01, 15.0, 19.5  # 1.3 Hz, near the body modes
     omega = 2 * np.pi * speed / wavelength
-    sim = simulate_half_car(CAR, Sine(amplitude, wavelength), speed, 20.0)
-    h = half_car_response(CAR, speed, np.array([omega / (2 * np.pi)]))
+    seat = 0.4
+    sim = simulate_half_car(CAR, Sine(amplitude, wavelength), speed, 20.0, seat_position_m=seat)
+    h = half_car_response(CAR, speed, np.array([omega / (2 * np.pi)]), seat)
+    front, rear = CAR.front_axle_to_cg_m, -CAR.rear_axle_to_cg_m
     late = sim.time_s >= 14.0
     t = sim.time_s[late]
     basis = np.stack([np.ones_like(t), np.cos(omega * t), np.sin(omega * t)], axis=1)
@@ -420,6 +434,11 @@ def test_sine_steady_state_matches_frequency_response() -> None:
         ("pitch_rad", h.pitch[0]),
         ("front_wheel_m", h.front_wheel[0]),
         ("rear_suspension_travel_m", h.rear_suspension_travel[0]),
+        # the accelerations: −ω² times the body point's displacement Z − x Θ
+        ("body_acceleration_m_s2", -(omega**2) * h.bounce[0]),
+        ("front_body_acceleration_m_s2", -(omega**2) * (h.bounce[0] - front * h.pitch[0])),
+        ("rear_body_acceleration_m_s2", -(omega**2) * (h.bounce[0] - rear * h.pitch[0])),
+        ("seat_acceleration_m_s2", h.seat_acceleration[0]),
     ):
         coef, *_ = np.linalg.lstsq(basis, getattr(sim, name)[late], rcond=None)
         measured = complex(coef[1], -coef[2])  # c cos + s sin = Re((c − j s) e^{jωt})

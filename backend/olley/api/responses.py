@@ -9,8 +9,7 @@ hands it to :func:`curve_response`:
     @router.post("/frequency-response", response_model=QuarterCarFrequencyResponse,
                  responses=CURVE_RESPONSES)
     def frequency_response(body: QuarterCarFrequencyRequest, media: MediaTypeDep) -> Response:
-        result = quarter_car_response(convert.quarter_car(body.vehicle), convert.grid(body))
-        return curve_response(convert.quarter_car_curves(result), media)
+        return curve_response(quarter_car.frequency_response(body), media)
 
 JSON is written by orjson straight to bytes (:func:`json_bytes`), without FastAPI's second
 validation of the returned model (the service builds the model from the core's arrays
@@ -166,12 +165,15 @@ def curve_columns(model: BaseModel) -> dict[str, Sequence[Any]]:
     """The model's curves: every list field as long as its first list field, in field order.
 
     Scalars (e.g. ``speed_m_s``) and lists of another length (e.g. the wheelbase filter's
-    ``bounce_only_wavelengths_m``) are left out of the CSV; the JSON answer carries them.
+    ``bounce_only_wavelengths_m``) are left out of the CSV; the JSON answer carries them. So are
+    the deprecated old names of renamed fields: CSV headers carry the unit-bearing names.
     """
     columns: dict[str, Sequence[Any]] = {}
     length: int | None = None
-    for name in type(model).model_fields:
-        value = getattr(model, name)
+    for name, field in type(model).model_fields.items():
+        if field.deprecated:
+            continue
+        value = model.__dict__[name]
         if isinstance(value, list) and not (value and isinstance(value[0], BaseModel)):
             if length is None:
                 length = len(value)

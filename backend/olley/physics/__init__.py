@@ -13,6 +13,7 @@ quarter_car         2-dof quarter car: modes, frequency responses, parameter stu
 pitch_bounce        2-dof pitch-bounce model (Wong Fig 7.7), oscillation centres
 olley_rules         Olley's four rules, and the ride frequencies behind rule 1
 wheelbase           wheelbase filtering (Gillespie Fig 5.29)
+peaks               the maxima of frequency-response curves, refined on the model
 half_car            4-dof half car: modes, frequency responses with the wheelbase delay
                     (package: model, equivalents, modes, frequency response)
 roads               deterministic road inputs (bump, pothole, step, sine, samples)

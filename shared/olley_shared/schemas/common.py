@@ -17,9 +17,9 @@ from __future__ import annotations
 
 from typing import Annotated, Any, Literal, Self
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationInfo, field_validator
+from pydantic import BaseModel, ConfigDict, Field, ValidationInfo, field_validator, model_validator
 
-from olley_shared.vocabulary import MAX_PROFILE_SAMPLES
+from olley_shared.vocabulary import MAX_PROFILE_SAMPLES, RENAMED_FIELDS
 
 MAX_GRID_POINTS = 10_000
 """Largest number of points of a frequency grid."""
@@ -50,6 +50,58 @@ class ApiModel(BaseModel):
     """
 
     model_config = ConfigDict(allow_inf_nan=False, extra="forbid", strict=True)
+
+
+def with_renamed(model: type[BaseModel], values: dict[str, Any]) -> dict[str, Any]:
+    """``values`` with each renamed field of ``model`` (:data:`RENAMED_FIELDS`) under both its
+    names, the one given filling the other: the same list object, serialised twice."""
+    for old, new in RENAMED_FIELDS.items():
+        if old in model.model_fields:
+            if new in values and old not in values:
+                values[old] = values[new]
+            elif old in values and new not in values:
+                values[new] = values[old]
+    return values
+
+
+class RenamedFields(ApiModel):
+    """An answer some of whose fields were renamed to carry their unit: each old name of
+    :data:`RENAMED_FIELDS` stays, deprecated, with the new name's values. Built with either
+    name (validated or by ``model_construct``), the model holds both."""
+
+    @model_validator(mode="before")
+    @classmethod
+    def _both_names(cls, data: Any) -> Any:
+        return with_renamed(cls, dict(data)) if isinstance(data, dict) else data
+
+    def model_post_init(self, context: Any, /) -> None:
+        with_renamed(type(self), self.__dict__)  # model_construct skips the validator
+
+
+def renamed(new_name: str) -> Any:
+    """The field of an old name that now goes by ``new_name`` (see :class:`RenamedFields`)."""
+    return Field(
+        deprecated=f"renamed {new_name}, the same values; this name goes in the next release",
+        description=f"Deprecated: the old name of {new_name}, with the same values.",
+    )
+
+
+class PeakOut(ApiModel):
+    """A local maximum of a magnitude curve, located on the model between the grid's points."""
+
+    frequency_hz: float = Field(description="Frequency of the maximum [Hz].")
+    value: float = Field(description="The curve's value there [the curve's unit].")
+
+
+def peaks_field() -> Any:
+    """The ``peaks`` of a frequency-response answer."""
+    return Field(
+        description="For each magnitude curve (by its name), its local maxima in increasing "
+        "frequency: found on a search grid of 512 log-spaced points over the requested range "
+        "and refined on the model, so that they do not depend on `points` (values exact to "
+        "1e-6 relative). A maximum at an end of the range is not a peak and is left out; a "
+        "curve without a peak has an empty list."
+    )
 
 
 def _fmt(value: float) -> str:

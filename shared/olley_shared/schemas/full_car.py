@@ -14,7 +14,17 @@ from pydantic.config import JsonDict
 from olley_shared import lecture_vehicles
 from olley_shared.schemas.car_input import CarRequest
 from olley_shared.schemas.comfort import ComfortWords
-from olley_shared.schemas.common import ApiModel, FrequencyGrid, curve, phase, quantity
+from olley_shared.schemas.common import (
+    ApiModel,
+    FrequencyGrid,
+    PeakOut,
+    RenamedFields,
+    curve,
+    peaks_field,
+    phase,
+    quantity,
+    renamed,
+)
 from olley_shared.schemas.half_car import (
     HalfCarVehicle,
     RoadInput,
@@ -209,7 +219,7 @@ class FullCarFrequencyRequest(CarRequest, FrequencyGrid):
     )
 
 
-class FullCarFrequencyResponse(ApiModel):
+class FullCarFrequencyResponse(RenamedFields):
     """Full-car responses per metre of left front road (rear inputs delayed by L/V)."""
 
     frequency_hz: list[float] = Field(description="The requested grid [Hz], ends exact.")
@@ -225,16 +235,23 @@ class FullCarFrequencyResponse(ApiModel):
         "Vertical acceleration at the seat ω²|Z − x Θ + y Φ|/|Z0|", "(m/s²)/m"
     )
     seat_acceleration_phase_deg: list[float] = phase("the seat acceleration")
-    front_left_suspension_travel: list[float] = curve("Front left suspension travel", "m/m")
-    front_right_suspension_travel: list[float] = curve("Front right suspension travel", "m/m")
-    rear_left_suspension_travel: list[float] = curve("Rear left suspension travel", "m/m")
-    rear_right_suspension_travel: list[float] = curve("Rear right suspension travel", "m/m")
+    front_left_suspension_travel_m_per_m: list[float] = curve("Front left suspension travel", "m/m")
+    front_left_suspension_travel: list[float] = renamed("front_left_suspension_travel_m_per_m")
+    front_right_suspension_travel_m_per_m: list[float] = curve(
+        "Front right suspension travel", "m/m"
+    )
+    front_right_suspension_travel: list[float] = renamed("front_right_suspension_travel_m_per_m")
+    rear_left_suspension_travel_m_per_m: list[float] = curve("Rear left suspension travel", "m/m")
+    rear_left_suspension_travel: list[float] = renamed("rear_left_suspension_travel_m_per_m")
+    rear_right_suspension_travel_m_per_m: list[float] = curve("Rear right suspension travel", "m/m")
+    rear_right_suspension_travel: list[float] = renamed("rear_right_suspension_travel_m_per_m")
     front_left_dynamic_tire_load_n_per_m: list[float] = curve("Front left dynamic tire load", "N/m")
     front_right_dynamic_tire_load_n_per_m: list[float] = curve(
         "Front right dynamic tire load", "N/m"
     )
     rear_left_dynamic_tire_load_n_per_m: list[float] = curve("Rear left dynamic tire load", "N/m")
     rear_right_dynamic_tire_load_n_per_m: list[float] = curve("Rear right dynamic tire load", "N/m")
+    peaks: dict[str, list[PeakOut]] = peaks_field()
 
 
 class FullCarRandomRequest(CarRequest, SpatialBand):
@@ -337,6 +354,21 @@ class FullCarSimulationRequest(CarRequest, SimulationRun):
         'ones, and tracks is "both"): a bump left and a pothole right. Both analytic (bump, '
         "pothole, step, sine). Default null: `road` as `tracks` says.",
     )
+    seat_x_m: float | None = quantity(
+        "Seat position from the CG, positive forward; with seat_x_m or seat_y_m the seat's "
+        "vertical acceleration is simulated too (the other coordinate 0). Default null: no seat",
+        "m",
+        default=None,
+        ge=-20.0,
+        le=20.0,
+    )
+    seat_y_m: float | None = quantity(
+        "Seat position from the CG, positive to the left (see seat_x_m). Default null",
+        "m",
+        default=None,
+        ge=-10.0,
+        le=10.0,
+    )
 
     @model_validator(mode="after")
     def _right_road(self) -> Self:
@@ -362,9 +394,13 @@ def check_track_roads(tracks: Tracks, road: RoadInput | None, right_road: RoadIn
 
 
 def _signal_lists() -> dict[str, Any]:
+    def describe(name: str) -> str:
+        if name.endswith("acceleration_m_s2"):
+            return f"{name} at each sample, from the equations of motion [m/s²]."
+        return f"{name} at each sample, a deviation from static."
+
     return {
-        name: (list[float], Field(description=f"{name} at each sample, a deviation from static."))
-        for name in FULL_CAR_SIGNAL_NAMES
+        name: (list[float], Field(description=describe(name))) for name in FULL_CAR_SIGNAL_NAMES
     }
 
 
@@ -384,6 +420,11 @@ class _FullCarSimulationBase(ApiModel):
     )
     extremes: dict[str, SignalExtremesOut] = Field(
         description="Each signal's extremes over the continuous time, found between the samples."
+    )
+    seat_acceleration_m_s2: list[float] | None = Field(
+        default=None,
+        description="Vertical acceleration at the seat z̈ − x θ̈ + y φ̈ [m/s²], from the equations "
+        "of motion; null without seat_x_m or seat_y_m.",
     )
 
 

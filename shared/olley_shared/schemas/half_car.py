@@ -18,10 +18,14 @@ from olley_shared.schemas.car_input import CarRequest
 from olley_shared.schemas.common import (
     ApiModel,
     FrequencyGrid,
+    PeakOut,
+    RenamedFields,
     check_profile_samples,
     curve,
+    peaks_field,
     phase,
     quantity,
+    renamed,
 )
 from olley_shared.schemas.pitch_bounce import PitchBounceVehicle
 from olley_shared.schemas.quarter_car import DAMPED_FREQUENCY, NATURAL_FREQUENCY, QuarterCarVehicle
@@ -178,7 +182,7 @@ class HalfCarFrequencyRequest(CarRequest, FrequencyGrid):
     )
 
 
-class HalfCarFrequencyResponse(ApiModel):
+class HalfCarFrequencyResponse(RenamedFields):
     """Half-car response per metre of road at the front wheel (rear input delayed by L/V)."""
 
     frequency_hz: list[float] = Field(description="The requested grid [Hz], ends exact.")
@@ -196,9 +200,11 @@ class HalfCarFrequencyResponse(ApiModel):
     front_wheel_phase_deg: list[float] = phase("Z2f/Z0f")
     rear_wheel_transmissibility: list[float] = curve("Rear wheel |Z2r/Z0f|", "m/m")
     rear_wheel_phase_deg: list[float] = phase("Z2r/Z0f")
-    front_suspension_travel: list[float] = curve("Front suspension travel per road", "m/m")
+    front_suspension_travel_m_per_m: list[float] = curve("Front suspension travel per road", "m/m")
+    front_suspension_travel: list[float] = renamed("front_suspension_travel_m_per_m")
     front_suspension_travel_phase_deg: list[float] = phase("the front suspension travel")
-    rear_suspension_travel: list[float] = curve("Rear suspension travel per road", "m/m")
+    rear_suspension_travel_m_per_m: list[float] = curve("Rear suspension travel per road", "m/m")
+    rear_suspension_travel: list[float] = renamed("rear_suspension_travel_m_per_m")
     rear_suspension_travel_phase_deg: list[float] = phase("the rear suspension travel")
     front_dynamic_tire_load_n_per_m: list[float] = curve(
         "Front dynamic tire load per metre of road (compression positive)", "N/m"
@@ -208,6 +214,7 @@ class HalfCarFrequencyResponse(ApiModel):
         "Rear dynamic tire load per metre of road (compression positive)", "N/m"
     )
     rear_dynamic_tire_load_phase_deg: list[float] = phase("the rear dynamic tire load")
+    peaks: dict[str, list[PeakOut]] = peaks_field()
 
 
 # --- Road inputs (discriminated union on "kind") -------------------------------------------
@@ -442,6 +449,14 @@ class HalfCarSimulationRequest(CarRequest, SimulationRun):
     )
 
     vehicle: HalfCarVehicle = Field(description="The half car.")
+    seat_position_m: float | None = quantity(
+        "Seat position x along the body from the CG, positive towards the front; its vertical "
+        "acceleration is simulated too. Default null: no seat",
+        "m",
+        default=None,
+        ge=-20.0,
+        le=20.0,
+    )
 
 
 class SignalExtremesOut(ApiModel):
@@ -473,6 +488,19 @@ class SimulationExtremes(ApiModel):
     rear_tire_force_n: SignalExtremesOut = Field(
         description="Rear dynamic tire force, compression positive [N]."
     )
+    body_acceleration_m_s2: SignalExtremesOut = Field(
+        description="Vertical acceleration of the body at the CG [m/s²]."
+    )
+    front_body_acceleration_m_s2: SignalExtremesOut = Field(
+        description="Vertical acceleration of the body over the front axle [m/s²]."
+    )
+    rear_body_acceleration_m_s2: SignalExtremesOut = Field(
+        description="Vertical acceleration of the body over the rear axle [m/s²]."
+    )
+    seat_acceleration_m_s2: SignalExtremesOut | None = Field(
+        default=None,
+        description="Vertical acceleration at the seat [m/s²]; null without seat_position_m.",
+    )
 
 
 class HalfCarSimulationResponse(ApiModel):
@@ -496,6 +524,20 @@ class HalfCarSimulationResponse(ApiModel):
     rear_suspension_travel_m: list[float] = curve("Rear suspension travel", "m")
     front_tire_force_n: list[float] = curve("Front dynamic tire force (compression +)", "N")
     rear_tire_force_n: list[float] = curve("Rear dynamic tire force (compression +)", "N")
+    body_acceleration_m_s2: list[float] = curve(
+        "Vertical acceleration of the body at the CG z̈, from the equations of motion", "m/s²"
+    )
+    front_body_acceleration_m_s2: list[float] = curve(
+        "Vertical acceleration of the body over the front axle z̈ − l_f θ̈", "m/s²"
+    )
+    rear_body_acceleration_m_s2: list[float] = curve(
+        "Vertical acceleration of the body over the rear axle z̈ + l_r θ̈", "m/s²"
+    )
+    seat_acceleration_m_s2: list[float] | None = Field(
+        default=None,
+        description="Vertical acceleration at the seat z̈ − x θ̈ [m/s²], x = seat_position_m; "
+        "null without a seat.",
+    )
     front_static_load_n: float = Field(description="Front static tire load [N].")
     rear_static_load_n: float = Field(description="Rear static tire load [N].")
     front_lift_off: list[bool] = Field(

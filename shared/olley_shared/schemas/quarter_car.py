@@ -9,7 +9,17 @@ from pydantic.config import JsonDict
 
 from olley_shared import lecture_vehicles
 from olley_shared.schemas.car_input import CarRequest
-from olley_shared.schemas.common import ApiModel, FrequencyGrid, curve, phase, quantity
+from olley_shared.schemas.common import (
+    ApiModel,
+    FrequencyGrid,
+    PeakOut,
+    RenamedFields,
+    curve,
+    peaks_field,
+    phase,
+    quantity,
+    renamed,
+)
 from olley_shared.vocabulary import QuarterCarParameter
 
 MAX_STUDY_VALUES = 20
@@ -112,7 +122,7 @@ class QuarterCarFrequencyRequest(CarRequest, FrequencyGrid):
     vehicle: QuarterCarVehicle = Field(description="The quarter car.")
 
 
-class QuarterCarFrequencyResponse(ApiModel):
+class QuarterCarFrequencyResponse(RenamedFields):
     """Frequency response to a road displacement Z0: magnitudes per metre of road, and phases."""
 
     frequency_hz: list[float] = Field(description="The requested grid [Hz], ends exact.")
@@ -120,16 +130,20 @@ class QuarterCarFrequencyResponse(ApiModel):
     body_transmissibility_phase_deg: list[float] = phase("Z1/Z0")
     wheel_transmissibility: list[float] = curve("Wheel |Z2/Z0|", "m/m")
     wheel_transmissibility_phase_deg: list[float] = phase("Z2/Z0")
-    suspension_travel: list[float] = curve("Suspension travel |Z1 − Z2|/|Z0|", "m/m")
+    suspension_travel_m_per_m: list[float] = curve("Suspension travel |Z1 − Z2|/|Z0|", "m/m")
+    suspension_travel: list[float] = renamed("suspension_travel_m_per_m")
     suspension_travel_phase_deg: list[float] = phase("(Z1 − Z2)/Z0")
-    tire_deflection: list[float] = curve("Tire deflection |Z2 − Z0|/|Z0|", "m/m")
+    tire_deflection_m_per_m: list[float] = curve("Tire deflection |Z2 − Z0|/|Z0|", "m/m")
+    tire_deflection: list[float] = renamed("tire_deflection_m_per_m")
     tire_deflection_phase_deg: list[float] = phase("(Z2 − Z0)/Z0")
-    body_acceleration: list[float] = curve("Body acceleration ω²|Z1/Z0|", "(m/s²)/m")
+    body_acceleration_m_s2_per_m: list[float] = curve("Body acceleration ω²|Z1/Z0|", "(m/s²)/m")
+    body_acceleration: list[float] = renamed("body_acceleration_m_s2_per_m")
     body_acceleration_phase_deg: list[float] = phase("(jω)² Z1/Z0")
     dynamic_tire_load_n_per_m: list[float] = curve(
         "Dynamic tire load |(k_tr + jω c_t)(Z0 − Z2)|/|Z0| (compression positive)", "N/m"
     )
     dynamic_tire_load_phase_deg: list[float] = phase("(k_tr + jω c_t)(Z0 − Z2)/Z0")
+    peaks: dict[str, list[PeakOut]] = peaks_field()
 
 
 class QuarterCarParameterStudyRequest(CarRequest, FrequencyGrid):

@@ -8,7 +8,7 @@ from pydantic import ConfigDict, Field, model_validator
 
 from olley_shared.schemas.car_input import CarRequest
 from olley_shared.schemas.comfort import ComfortWords
-from olley_shared.schemas.common import ApiModel, curve, quantity
+from olley_shared.schemas.common import ApiModel, RenamedFields, curve, quantity, renamed
 from olley_shared.schemas.half_car import LECTURE_HALF_CAR, HalfCarVehicle
 from olley_shared.schemas.quarter_car import LECTURE_QUARTER_CAR, QuarterCarVehicle
 from olley_shared.schemas.road import PsdModel
@@ -95,26 +95,33 @@ class QuarterCarRandomRequest(CarRequest, _RandomBase):
     vehicle: QuarterCarVehicle = Field(description="The quarter car.")
 
 
-class RandomPsdCurves(ApiModel):
+class RandomPsdCurves(RenamedFields):
     """Response PSD curves (only with ``include_psd``)."""
 
     frequency_hz: list[float] = Field(description="Frequency grid f = nV [Hz].")
     road_psd_m2_s: list[float] = curve("Road PSD S(f)", "m²/Hz")
-    body_acceleration_psd: list[float] = curve("Body (seat) acceleration PSD", "(m/s²)²/Hz")
-    suspension_travel_psd: list[float] = curve(
+    body_acceleration_psd_m2_s4_per_hz: list[float] = curve(
+        "Body (seat) acceleration PSD", "(m/s²)²/Hz"
+    )
+    body_acceleration_psd: list[float] = renamed("body_acceleration_psd_m2_s4_per_hz")
+    suspension_travel_psd_m2_per_hz: list[float] = curve(
         "Suspension travel PSD (front for a half car)", "m²/Hz"
     )
-    dynamic_tire_load_psd: list[float] = curve(
+    suspension_travel_psd: list[float] = renamed("suspension_travel_psd_m2_per_hz")
+    dynamic_tire_load_psd_n2_per_hz: list[float] = curve(
         "Dynamic tire load PSD (front for a half car)", "N²/Hz"
     )
+    dynamic_tire_load_psd: list[float] = renamed("dynamic_tire_load_psd_n2_per_hz")
 
 
 class HalfCarRandomPsdCurves(RandomPsdCurves):
     """Response PSD curves of the half car: the seat, the front axle (the fields it shares with
     the quarter car) and the rear axle."""
 
-    rear_suspension_travel_psd: list[float] = curve("Rear suspension travel PSD", "m²/Hz")
-    rear_dynamic_tire_load_psd: list[float] = curve("Rear dynamic tire load PSD", "N²/Hz")
+    rear_suspension_travel_psd_m2_per_hz: list[float] = curve("Rear suspension travel PSD", "m²/Hz")
+    rear_suspension_travel_psd: list[float] = renamed("rear_suspension_travel_psd_m2_per_hz")
+    rear_dynamic_tire_load_psd_n2_per_hz: list[float] = curve("Rear dynamic tire load PSD", "N²/Hz")
+    rear_dynamic_tire_load_psd: list[float] = renamed("rear_dynamic_tire_load_psd_n2_per_hz")
 
 
 RideLimitingCase = Literal["below", "within", "above"]

@@ -4,7 +4,14 @@ from __future__ import annotations
 
 from pydantic import ConfigDict, Field
 
-from olley_shared.schemas.common import ApiModel, FrequencyGrid, curve, quantity
+from olley_shared.schemas.common import (
+    ApiModel,
+    FrequencyGrid,
+    PeakOut,
+    curve,
+    peaks_field,
+    quantity,
+)
 
 
 class WheelbaseFilterRequest(FrequencyGrid):
@@ -42,3 +49,4 @@ class WheelbaseFilterResponse(ApiModel):
     pitch_only_wavelengths_m: list[float] = Field(
         description="Wavelengths λ = 2L/(2k+1) [m] in the grid's range that excite pitch only."
     )
+    peaks: dict[str, list[PeakOut]] = peaks_field()

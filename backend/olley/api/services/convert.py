@@ -14,12 +14,12 @@ physics (see ``benchmarks/bench_api.py``).
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import Any, TypeVar
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from olley_shared.schemas.common import FrequencyGrid
+from olley_shared.schemas.common import FrequencyGrid, PeakOut
 from olley_shared.schemas.full_car import FullCarVehicle
 from olley_shared.schemas.half_car import (
     BumpRoad,
@@ -66,8 +66,11 @@ from olley.physics import road_psd as core_road_psd
 from olley.physics import roads as core_roads
 from olley.physics.grid import frequency_grid
 from olley.physics.olley_rules import OlleyRule, RideFrequencyBalance
+from olley.physics.peaks import curve_peaks
 from olley.physics.simulation import HalfCarSimulation
 from olley.physics.wheelbase import WheelbaseFilter
+
+FloatArray = NDArray[np.float64]
 
 # --- checks ---------------------------------------------------------------------------------
 
@@ -318,39 +321,121 @@ def quarter_car_modes(result: core_quarter_car.QuarterCarModes) -> QuarterCarMod
     )
 
 
+Peaks = dict[str, list[PeakOut]]
+"""The ``peaks`` of an answer: each magnitude curve's maxima."""
+
+
+def peaks_out(
+    names: Sequence[str],
+    magnitudes: Callable[[FloatArray], FloatArray],
+    frequency_hz: ArrayLike,
+    zero_below: ArrayLike = 0.0,
+) -> Peaks:
+    """The ``peaks`` of the curves ``names``: :func:`olley.physics.peaks.curve_peaks` of the
+    model's magnitudes (one row per name) over the grid's range."""
+    found = curve_peaks(magnitudes, frequency_hz, zero_below)
+    return {
+        name: [
+            PeakOut.model_construct(
+                frequency_hz=finite(peak.frequency_hz, name), value=finite(peak.value, name)
+            )
+            for peak in peaks
+        ]
+        for name, peaks in zip(names, found, strict=True)
+    }
+
+
+QUARTER_CAR_CURVES: tuple[tuple[str, str, str], ...] = (
+    ("body_transmissibility", "body_transmissibility_phase_deg", "body"),
+    ("wheel_transmissibility", "wheel_transmissibility_phase_deg", "wheel"),
+    ("suspension_travel_m_per_m", "suspension_travel_phase_deg", "suspension_travel"),
+    ("tire_deflection_m_per_m", "tire_deflection_phase_deg", "tire_deflection"),
+    ("body_acceleration_m_s2_per_m", "body_acceleration_phase_deg", "body_acceleration"),
+    ("dynamic_tire_load_n_per_m", "dynamic_tire_load_phase_deg", "dynamic_tire_load"),
+)
+"""The quarter car's answer curves: (magnitude name, phase name, attribute of the core's
+:class:`~olley.physics.quarter_car.QuarterCarResponse`)."""
+
+HALF_CAR_CURVES: tuple[tuple[str, str, str], ...] = (
+    ("bounce_transmissibility", "bounce_phase_deg", "bounce"),
+    ("pitch_rad_per_m", "pitch_phase_deg", "pitch"),
+    ("seat_acceleration_m_s2_per_m", "seat_acceleration_phase_deg", "seat_acceleration"),
+    ("front_wheel_transmissibility", "front_wheel_phase_deg", "front_wheel"),
+    ("rear_wheel_transmissibility", "rear_wheel_phase_deg", "rear_wheel"),
+    (
+        "front_suspension_travel_m_per_m",
+        "front_suspension_travel_phase_deg",
+        "front_suspension_travel",
+    ),
+    (
+        "rear_suspension_travel_m_per_m",
+        "rear_suspension_travel_phase_deg",
+        "rear_suspension_travel",
+    ),
+    (
+        "front_dynamic_tire_load_n_per_m",
+        "front_dynamic_tire_load_phase_deg",
+        "front_dynamic_tire_load",
+    ),
+    (
+        "rear_dynamic_tire_load_n_per_m",
+        "rear_dynamic_tire_load_phase_deg",
+        "rear_dynamic_tire_load",
+    ),
+)
+"""The half car's answer curves: (magnitude name, phase name, attribute of the core's
+:class:`~olley.physics.half_car.HalfCarResponse`)."""
+
+
+def table_curves(
+    table: Sequence[tuple[str, str, str]], result: object
+) -> list[tuple[str, str, ArrayLike]]:
+    """The (magnitude name, phase name, complex values) of :func:`complex_curves` for a table
+    of curves and the core's result that holds them."""
+    return [(magnitude, phase, getattr(result, name)) for magnitude, phase, name in table]
+
+
+def table_peaks(
+    table: Sequence[tuple[str, str, str]],
+    response: Callable[[FloatArray], object],
+    frequency_hz: ArrayLike,
+) -> Peaks:
+    """The ``peaks`` of a table's magnitude curves, ``response(f)`` being the core's result at
+    any frequencies f (the model itself)."""
+
+    def magnitudes(f: FloatArray) -> FloatArray:
+        at = response(f)
+        stacked = np.stack([np.asarray(getattr(at, name)) for _, _, name in table])
+        return np.asarray(np.abs(stacked), dtype=np.float64)
+
+    return peaks_out([name for name, _, _ in table], magnitudes, frequency_hz)
+
+
 def _quarter_car_curves(result: core_quarter_car.QuarterCarResponse) -> dict[str, Any]:
     curves: dict[str, Any] = {"frequency_hz": finite_list(result.frequency_hz, "frequency_hz")}
-    curves |= complex_curves(
-        [
-            ("body_transmissibility", "body_transmissibility_phase_deg", result.body),
-            ("wheel_transmissibility", "wheel_transmissibility_phase_deg", result.wheel),
-            ("suspension_travel", "suspension_travel_phase_deg", result.suspension_travel),
-            ("tire_deflection", "tire_deflection_phase_deg", result.tire_deflection),
-            ("body_acceleration", "body_acceleration_phase_deg", result.body_acceleration),
-            (
-                "dynamic_tire_load_n_per_m",
-                "dynamic_tire_load_phase_deg",
-                result.dynamic_tire_load,
-            ),
-        ]
-    )
+    curves |= complex_curves(table_curves(QUARTER_CAR_CURVES, result))
     return curves
 
 
-def quarter_car_curves(result: core_quarter_car.QuarterCarResponse) -> QuarterCarFrequencyResponse:
-    """Response of ``/quarter-car/frequency-response``: magnitudes and phases [deg]."""
-    return QuarterCarFrequencyResponse.model_construct(**_quarter_car_curves(result))
+def quarter_car_curves(
+    result: core_quarter_car.QuarterCarResponse, peaks: Peaks
+) -> QuarterCarFrequencyResponse:
+    """Response of ``/quarter-car/frequency-response``: magnitudes and phases [deg], and peaks."""
+    return QuarterCarFrequencyResponse.model_construct(**_quarter_car_curves(result), peaks=peaks)
 
 
 def quarter_car_study(
     parameter: QuarterCarParameter,
     values: Sequence[float],
     results: Sequence[core_quarter_car.QuarterCarResponse],
+    peaks: Sequence[Peaks],
 ) -> QuarterCarParameterStudyResponse:
     """Response of ``/quarter-car/parameter-study``: one set of curves per value."""
     items = [
-        QuarterCarStudyItem.model_construct(value=float(value), **_quarter_car_curves(result))
-        for value, result in zip(values, results, strict=True)
+        QuarterCarStudyItem.model_construct(
+            value=float(value), **_quarter_car_curves(result), peaks=found
+        )
+        for value, result, found in zip(values, results, peaks, strict=True)
     ]
     return QuarterCarParameterStudyResponse.model_construct(
         parameter=parameter,
@@ -402,9 +487,10 @@ def pitch_bounce_modes(
     )
 
 
-def wheelbase(result: WheelbaseFilter) -> WheelbaseFilterResponse:
+def wheelbase(result: WheelbaseFilter, peaks: Peaks) -> WheelbaseFilterResponse:
     """Response of ``/wheelbase-filter``."""
     return WheelbaseFilterResponse.model_construct(
+        peaks=peaks,
         frequency_hz=finite_list(result.frequency_hz, "frequency_hz"),
         wavelength_m=finite_list(result.wavelength_m, "wavelength_m"),
         bounce_gain=finite_list(result.bounce_gain, "bounce_gain"),
@@ -442,47 +528,16 @@ def half_car_modes(result: core_half_car.HalfCarModes) -> HalfCarModesResponse:
 
 
 def half_car_curves(
-    result: core_half_car.HalfCarResponse, speed_m_s: float
+    result: core_half_car.HalfCarResponse, speed_m_s: float, peaks: Peaks
 ) -> HalfCarFrequencyResponse:
-    """Response of ``/half-car/frequency-response``: magnitudes and phases [deg]."""
+    """Response of ``/half-car/frequency-response``: magnitudes and phases [deg], and peaks."""
     curves: dict[str, Any] = {
         "frequency_hz": finite_list(result.frequency_hz, "frequency_hz"),
         "speed_m_s": float(speed_m_s),
         "seat_position_m": float(result.seat_position_m),
+        "peaks": peaks,
     }
-    curves |= complex_curves(
-        [
-            ("bounce_transmissibility", "bounce_phase_deg", result.bounce),
-            ("pitch_rad_per_m", "pitch_phase_deg", result.pitch),
-            (
-                "seat_acceleration_m_s2_per_m",
-                "seat_acceleration_phase_deg",
-                result.seat_acceleration,
-            ),
-            ("front_wheel_transmissibility", "front_wheel_phase_deg", result.front_wheel),
-            ("rear_wheel_transmissibility", "rear_wheel_phase_deg", result.rear_wheel),
-            (
-                "front_suspension_travel",
-                "front_suspension_travel_phase_deg",
-                result.front_suspension_travel,
-            ),
-            (
-                "rear_suspension_travel",
-                "rear_suspension_travel_phase_deg",
-                result.rear_suspension_travel,
-            ),
-            (
-                "front_dynamic_tire_load_n_per_m",
-                "front_dynamic_tire_load_phase_deg",
-                result.front_dynamic_tire_load,
-            ),
-            (
-                "rear_dynamic_tire_load_n_per_m",
-                "rear_dynamic_tire_load_phase_deg",
-                result.rear_dynamic_tire_load,
-            ),
-        ]
-    )
+    curves |= complex_curves(table_curves(HALF_CAR_CURVES, result))
     return HalfCarFrequencyResponse.model_construct(**curves)
 
 
@@ -505,10 +560,15 @@ def half_car_simulation(
             "rear_suspension_travel_m",
             "front_tire_force_n",
             "rear_tire_force_n",
+            "body_acceleration_m_s2",
+            "front_body_acceleration_m_s2",
+            "rear_body_acceleration_m_s2",
         )
     }
+    seat = result.seat_acceleration_m_s2
     return HalfCarSimulationResponse.model_construct(
         **curves,
+        seat_acceleration_m_s2=None if seat is None else finite_list(seat, "seat_acceleration"),
         front_static_load_n=finite(result.front_static_load_n, "front_static_load_n"),
         rear_static_load_n=finite(result.rear_static_load_n, "rear_static_load_n"),
         front_lift_off=np.asarray(result.front_lift_off, dtype=bool).tolist(),

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 from typing import Any, cast
 
+import numpy as np
 from olley_shared.schemas.comfort import ComfortWords
 from olley_shared.schemas.full_car import (
     CornerFigure,
@@ -25,7 +26,7 @@ from olley_shared.schemas.half_car import Axle, HalfCarVehicle
 from olley_shared.schemas.pitch_bounce import OlleyRuleOut
 
 from olley.api.services import convert
-from olley.api.services.convert import finite
+from olley.api.services.convert import FloatArray, finite
 from olley.api.services.errors import InputError
 from olley.api.services.half_car import check_samples
 from olley.physics import full_car as core
@@ -100,41 +101,60 @@ def frequency_response(body: FullCarFrequencyRequest) -> FullCarFrequencyRespons
     return frequency_response_of(convert.full_car(body.vehicle), body)
 
 
+_BODY_CURVES: tuple[tuple[str, str, str], ...] = (
+    ("bounce_transmissibility", "bounce_phase_deg", "bounce"),
+    ("pitch_rad_per_m", "pitch_phase_deg", "pitch"),
+    ("roll_rad_per_m", "roll_phase_deg", "roll"),
+    ("seat_acceleration_m_s2_per_m", "seat_acceleration_phase_deg", "seat_acceleration"),
+)
+"""The full car's body curves: (magnitude name, phase name, attribute of the core's result)."""
+_CORNER_CURVES = (
+    *(f"{corner}_suspension_travel_m_per_m" for corner in core.CORNERS),
+    *(f"{corner}_dynamic_tire_load_n_per_m" for corner in core.CORNERS),
+)
+"""The corner curves (magnitudes only): the travels, then the dynamic tire loads."""
+
+
+def _corner_magnitudes(r: core.FullCarResponse) -> FloatArray:
+    stacked = np.concatenate([r.suspension_travel, r.dynamic_tire_load])
+    return np.asarray(np.abs(stacked), dtype=np.float64)
+
+
 def frequency_response_of(
     car: core.FullCar, body: FullCarFrequencyRequest
 ) -> FullCarFrequencyResponse:
-    r = core.full_car_response(
-        car,
-        body.speed_m_s,
-        convert.grid(body),
-        body.inputs,
-        (body.seat_x_m, body.seat_y_m),
-    )
-    curves = convert.complex_curves(
-        [
-            ("bounce_transmissibility", "bounce_phase_deg", r.bounce),
-            ("pitch_rad_per_m", "pitch_phase_deg", r.pitch),
-            ("roll_rad_per_m", "roll_phase_deg", r.roll),
-            ("seat_acceleration_m_s2_per_m", "seat_acceleration_phase_deg", r.seat_acceleration),
-        ]
-    )
-    corners = {
-        f"{corner}_suspension_travel": convert.finite_list(abs(r.suspension_travel[i]), corner)
-        for i, corner in enumerate(core.CORNERS)
-    }
-    loads = {
-        f"{corner}_dynamic_tire_load_n_per_m": convert.finite_list(
-            abs(r.dynamic_tire_load[i]), corner
+    grid = convert.grid(body)
+
+    def response(f: FloatArray) -> core.FullCarResponse:
+        return core.full_car_response(
+            car, body.speed_m_s, f, body.inputs, (body.seat_x_m, body.seat_y_m)
         )
-        for i, corner in enumerate(core.CORNERS)
-    }
+
+    def magnitudes(f: FloatArray) -> FloatArray:
+        at = response(f)
+        body_curves = [np.abs(getattr(at, name)) for _, _, name in _BODY_CURVES]
+        return np.concatenate([np.stack(body_curves), _corner_magnitudes(at)])
+
+    r = response(grid)
+    corners = _corner_magnitudes(r)
+    # A symmetric car's roll on one road, and its bounce, pitch and centred seat on opposite
+    # roads, vanish: below 1e-9 of the travels (per metre of road; ω² more for the seat) a
+    # curve is rounding noise, without peaks.
+    travel = 1e-9 * float(np.max(corners[:4]))
+    omega = 2.0 * np.pi * float(grid[-1])
+    zero_below = [travel, travel, travel, travel * omega**2, *[0.0] * len(_CORNER_CURVES)]
     return FullCarFrequencyResponse(
         frequency_hz=convert.finite_list(r.frequency_hz, "frequency_hz"),
         speed_m_s=body.speed_m_s,
         inputs=body.inputs,
-        **curves,
-        **corners,
-        **loads,
+        **convert.complex_curves(convert.table_curves(_BODY_CURVES, r)),
+        **{name: convert.finite_list(corners[i], name) for i, name in enumerate(_CORNER_CURVES)},
+        peaks=convert.peaks_out(
+            [*(name for name, _, _ in _BODY_CURVES), *_CORNER_CURVES],
+            magnitudes,
+            grid,
+            zero_below,
+        ),
     )
 
 
@@ -185,6 +205,13 @@ def simulate(body: FullCarSimulationRequest, max_samples: int) -> dict[str, Any]
     return simulate_of(convert.full_car(body.vehicle), body)
 
 
+def seat_of(body: FullCarSimulationRequest) -> tuple[float, float] | None:
+    """The simulated seat (x, y): None when neither coordinate is given, a missing one 0."""
+    if body.seat_x_m is None and body.seat_y_m is None:
+        return None
+    return (body.seat_x_m or 0.0, body.seat_y_m or 0.0)
+
+
 def simulate_of(car: core.FullCar, body: FullCarSimulationRequest) -> dict[str, Any]:
     """A dict by the response model's fields (the signals' lists are many; built once, not
     validated twice)."""
@@ -198,6 +225,7 @@ def simulate_of(car: core.FullCar, body: FullCarSimulationRequest) -> dict[str, 
             body.time_step_s,
             body.start_distance_m,
             None if body.right_road is None else convert.road(body.right_road),
+            seat_of(body),
         )
     except ImpulsiveStepError as error:
         raise InputError(("body", "road", "rise_length_m"), str(error)) from None
@@ -206,6 +234,7 @@ def simulate_of(car: core.FullCar, body: FullCarSimulationRequest) -> dict[str, 
         for name in ("time_s", "front_distance_m", "road_front_m", "road_rear_m")
     }
     out.update({name: convert.finite_list(v, name) for name, v in r.signals.items()})
+    out.setdefault("seat_acceleration_m_s2", None)
     out.update({f"{c}_lift_off": r.lift_off[c].tolist() for c in core.CORNERS})
     out["tracks"] = r.tracks
     out["static_tire_load_n"] = dict(zip(core.CORNERS, r.static_loads_n, strict=True))

@@ -64,8 +64,14 @@ def frequency_response(body: HalfCarFrequencyRequest) -> HalfCarFrequencyRespons
 
 
 def frequency_response_of(car: HalfCar, body: HalfCarFrequencyRequest) -> HalfCarFrequencyResponse:
-    result = half_car_response(car, body.speed_m_s, convert.grid(body), body.seat_position_m)
-    return convert.half_car_curves(result, body.speed_m_s)
+    grid = convert.grid(body)
+    result = half_car_response(car, body.speed_m_s, grid, body.seat_position_m)
+    peaks = convert.table_peaks(
+        convert.HALF_CAR_CURVES,
+        lambda f: half_car_response(car, body.speed_m_s, f, body.seat_position_m),
+        grid,
+    )
+    return convert.half_car_curves(result, body.speed_m_s, peaks)
 
 
 def check_samples(duration_s: float, time_step_s: float, cap: int, loc: tuple[str, ...]) -> None:
@@ -90,7 +96,13 @@ def simulate_of(car: HalfCar, body: HalfCarSimulationRequest) -> HalfCarSimulati
     road = convert.road(body.road)
     try:
         result = simulate_half_car(
-            car, road, body.speed_m_s, body.duration_s, body.time_step_s, body.start_distance_m
+            car,
+            road,
+            body.speed_m_s,
+            body.duration_s,
+            body.time_step_s,
+            body.start_distance_m,
+            body.seat_position_m,
         )
     except ImpulsiveStepError as error:
         raise InputError(("body", "road", "rise_length_m"), str(error)) from None

@@ -29,4 +29,10 @@ def modes_of(
 
 def wheelbase_filter_answer(body: WheelbaseFilterRequest) -> WheelbaseFilterResponse:
     """``POST /wheelbase-filter``."""
-    return convert.wheelbase(wheelbase_filter(body.wheelbase_m, body.speed_m_s, convert.grid(body)))
+    grid = convert.grid(body)
+    peaks = convert.table_peaks(
+        (("bounce_gain", "", "bounce_gain"), ("pitch_gain", "", "pitch_gain")),
+        lambda f: wheelbase_filter(body.wheelbase_m, body.speed_m_s, f),
+        grid,
+    )
+    return convert.wheelbase(wheelbase_filter(body.wheelbase_m, body.speed_m_s, grid), peaks)

@@ -4,6 +4,7 @@ calls with the car it converted once."""
 
 from __future__ import annotations
 
+from dataclasses import replace
 from typing import cast
 
 from olley_shared.schemas.comfort import ComfortWords
@@ -19,7 +20,7 @@ from olley_shared.schemas.random_response import QuarterCarRandomRequest, Quarte
 
 from olley.api.services import convert
 from olley.api.services import random_answers as parts
-from olley.api.services.convert import finite
+from olley.api.services.convert import FloatArray, finite
 from olley.api.services.errors import InputError
 from olley.physics import random_response as core_random
 from olley.physics.quarter_car import (
@@ -47,7 +48,15 @@ def frequency_response(body: QuarterCarFrequencyRequest) -> QuarterCarFrequencyR
 def frequency_response_of(
     car: QuarterCar, body: QuarterCarFrequencyRequest
 ) -> QuarterCarFrequencyResponse:
-    return convert.quarter_car_curves(quarter_car_response(car, convert.grid(body)))
+    grid = convert.grid(body)
+    return convert.quarter_car_curves(quarter_car_response(car, grid), peaks_of(car, grid))
+
+
+def peaks_of(car: QuarterCar, frequency_hz: FloatArray) -> convert.Peaks:
+    """The maxima of the quarter car's magnitude curves over the grid's range, on the model."""
+    return convert.table_peaks(
+        convert.QUARTER_CAR_CURVES, lambda f: quarter_car_response(car, f), frequency_hz
+    )
 
 
 def parameter_study_answer(
@@ -60,8 +69,10 @@ def parameter_study_answer(
 def parameter_study_of(
     car: QuarterCar, body: QuarterCarParameterStudyRequest
 ) -> QuarterCarParameterStudyResponse:
-    results = parameter_study(car, body.parameter, body.values, convert.grid(body))
-    return convert.quarter_car_study(body.parameter, body.values, results)
+    grid = convert.grid(body)
+    results = parameter_study(car, body.parameter, body.values, grid)
+    peaks = [peaks_of(replace(car, **{body.parameter: float(v)}), grid) for v in body.values]
+    return convert.quarter_car_study(body.parameter, body.values, results, peaks)
 
 
 def random_response(body: QuarterCarRandomRequest) -> QuarterCarRandomResponse:

@@ -3,6 +3,7 @@ third-octave bands, the PSD curves, an axle's figures and the ride-limiting spee
 
 from __future__ import annotations
 
+from numpy.typing import ArrayLike
 from olley_shared.schemas.random_response import (
     AxleRandomOut,
     HalfCarRandomPsdCurves,
@@ -27,13 +28,15 @@ def third_octave(bands: ThirdOctaveBands) -> ThirdOctaveOut:
     )
 
 
-def curves(f: object, road: object, acc: object, travel: object, load: object) -> RandomPsdCurves:
+def curves(
+    f: ArrayLike, road: ArrayLike, acc: ArrayLike, travel: ArrayLike, load: ArrayLike
+) -> RandomPsdCurves:
     return RandomPsdCurves.model_construct(
-        frequency_hz=finite_list(f, "frequency_hz"),  # type: ignore[arg-type]
-        road_psd_m2_s=finite_list(road, "road_psd_m2_s"),  # type: ignore[arg-type]
-        body_acceleration_psd=finite_list(acc, "body_acceleration_psd"),  # type: ignore[arg-type]
-        suspension_travel_psd=finite_list(travel, "suspension_travel_psd"),  # type: ignore[arg-type]
-        dynamic_tire_load_psd=finite_list(load, "dynamic_tire_load_psd"),  # type: ignore[arg-type]
+        frequency_hz=finite_list(f, "frequency_hz"),
+        road_psd_m2_s=finite_list(road, "road_psd_m2_s"),
+        body_acceleration_psd_m2_s4_per_hz=finite_list(acc, "body_acceleration_psd"),
+        suspension_travel_psd_m2_per_hz=finite_list(travel, "suspension_travel_psd"),
+        dynamic_tire_load_psd_n2_per_hz=finite_list(load, "dynamic_tire_load_psd"),
     )
 
 
@@ -48,13 +51,13 @@ def half_car_curves(r: core_random.HalfCarRandomResponse) -> HalfCarRandomPsdCur
     return HalfCarRandomPsdCurves.model_construct(
         frequency_hz=front.frequency_hz,
         road_psd_m2_s=front.road_psd_m2_s,
-        body_acceleration_psd=front.body_acceleration_psd,
-        suspension_travel_psd=front.suspension_travel_psd,
-        dynamic_tire_load_psd=front.dynamic_tire_load_psd,
-        rear_suspension_travel_psd=finite_list(
+        body_acceleration_psd_m2_s4_per_hz=front.body_acceleration_psd_m2_s4_per_hz,
+        suspension_travel_psd_m2_per_hz=front.suspension_travel_psd_m2_per_hz,
+        dynamic_tire_load_psd_n2_per_hz=front.dynamic_tire_load_psd_n2_per_hz,
+        rear_suspension_travel_psd_m2_per_hz=finite_list(
             r.rear.suspension_travel_psd, "rear_suspension_travel_psd"
         ),
-        rear_dynamic_tire_load_psd=finite_list(
+        rear_dynamic_tire_load_psd_n2_per_hz=finite_list(
             r.rear.dynamic_tire_load_psd, "rear_dynamic_tire_load_psd"
         ),
     )

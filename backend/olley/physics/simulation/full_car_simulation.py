@@ -13,6 +13,7 @@ from olley_shared.vocabulary import (
     Tracks,
 )
 
+from olley.physics._checks import finite
 from olley.physics.full_car.model import (
     FullCar,
     FullCarMatrices,
@@ -27,6 +28,9 @@ from olley.physics.roads import (
 from olley.physics.simulation.engine import signal_extremes, simulate
 from olley.physics.simulation.extremes import SignalExtremes
 from olley.physics.simulation.stepping import BoolArray, FloatArray, LinearModel
+
+SEAT = "seat_acceleration_m_s2"
+"""The seat's signal, simulated after :data:`FULL_CAR_SIGNAL_NAMES` when a seat is given."""
 
 
 @dataclass(frozen=True)
@@ -43,7 +47,8 @@ class FullCarSimulation:
     tracks : {"both", "left", "right"}
         Which wheels the road is under.
     signals : dict of str to ndarray
-        Each signal of :data:`FULL_CAR_SIGNAL_NAMES` at the samples.
+        Each signal of :data:`FULL_CAR_SIGNAL_NAMES` at the samples, and the seat's
+        (``seat_acceleration_m_s2``) when a seat is given.
     static_loads_n : tuple of 4 float
         Each corner's static tire load [N].
     lift_off : dict of str to ndarray of bool
@@ -90,15 +95,37 @@ def _track_roads(
     return np.eye(4), [road, right_road, road, right_road], [0.0, 0.0, -length, -length]
 
 
-def _full_car_model(car: FullCar, combo: FloatArray) -> tuple[LinearModel, FullCarMatrices]:
-    """The full car's state space (Wong Fig 7.3) with its 7 displacements and the corner outputs,
-    its road input columns combined by ``combo``."""
+def body_points(car: FullCar, seat_m: tuple[float, float] | None) -> FloatArray:
+    """(x, y) of the body points whose acceleration is simulated: the CG, the middle of the
+    front and of the rear axle, the four corners (:data:`FULL_CAR_CORNERS`), then the seat."""
+    if seat_m is not None:
+        seat_m = (finite("seat_x_m", seat_m[0]), finite("seat_y_m", seat_m[1]))
+    points = [
+        (0.0, 0.0),
+        (car.front_axle_to_cg_m, 0.0),
+        (-car.rear_axle_to_cg_m, 0.0),
+        *((x, y) for x, y, _, _ in car.corners()),
+    ]
+    return np.array(points if seat_m is None else [*points, seat_m], dtype=np.float64)
+
+
+def _full_car_model(
+    car: FullCar, combo: FloatArray, seat_m: tuple[float, float] | None
+) -> tuple[LinearModel, FullCarMatrices]:
+    """The full car's state space (Wong Fig 7.3) with its 7 displacements, the corner outputs
+    and the body points' accelerations, its road input columns combined by ``combo``.
+
+    The accelerations are rows of the equations of motion q̈ = −M⁻¹(K q + C q̇) + M⁻¹(K_0 z_0 +
+    C_0 ż_0): a body point at (x forward, y left) accelerates z̈ − x θ̈ + y φ̈."""
     a, b = full_car_state_space(car)
     mats = full_car_matrices(car)
-    c = np.zeros((15, 14))
-    d = np.zeros((15, 8))
+    points = body_points(car, seat_m)
+    at = np.column_stack([np.ones(len(points)), -points[:, 0], points[:, 1]])  # (z̈, θ̈, φ̈)
+    c = np.zeros((15 + len(points), 14))
+    d = np.zeros((15 + len(points), 8))
     c[:7, :7] = np.eye(7)
-    c[7:], d[7:] = corner_outputs(mats)
+    c[7:15], d[7:15] = corner_outputs(mats)
+    c[15:], d[15:] = at @ a[7:10], at @ b[7:10]
     model = LinearModel(
         a,
         np.concatenate([b[:, :4] @ combo, b[:, 4:] @ combo], axis=1),
@@ -117,6 +144,7 @@ def simulate_full_car(
     time_step_s: float = 0.005,
     start_distance_m: float = 0.0,
     right_road: Road | None = None,
+    seat_position_m: tuple[float, float] | None = None,
 ) -> FullCarSimulation:
     """Simulate the full car driving over a road under both tracks, or one (the other flat).
 
@@ -133,6 +161,8 @@ def simulate_full_car(
     right_road : Road, optional
         A road of its own under the right wheels (``road`` then under the left ones, ``tracks``
         "both"); both must be analytic (bump, pothole, step, sine).
+    seat_position_m : (float, float), optional
+        A seat (x forward, y left) from the CG [m]: its ``seat_acceleration_m_s2`` is simulated.
 
     Returns
     -------
@@ -153,35 +183,29 @@ def simulate_full_car(
     Van Loan (1978).
     """
     combo, roads, offsets = _track_roads(road, right_road, tracks, car.wheelbase_m)
-    model, mats = _full_car_model(car, combo)
+    model, mats = _full_car_model(car, combo, seat_position_m)
     static = static_corner_loads_n(car)
-    floors = np.full(15, -np.inf)
-    floors[11:] = -static
-    tire_damped = bool(np.any(mats.road_damping > 0.0))
-    run = simulate(
-        model,
-        lambda z0: np.asarray(
-            np.linalg.solve(mats.stiffness, mats.road_stiffness @ (combo @ z0)), dtype=np.float64
-        ),
-        roads,
-        offsets,
-        tire_damped,
-        speed_m_s,
-        duration_s,
-        time_step_s,
-        start_distance_m,
-        floors,
-    )
+    floors = np.full(model.c.shape[0], -np.inf)
+    floors[11:15] = -static
+    damped = bool(np.any(mats.road_damping > 0.0))
+
+    def static_state(z0: FloatArray) -> FloatArray:
+        q = np.linalg.solve(mats.stiffness, mats.road_stiffness @ (combo @ z0))
+        return np.asarray(q, dtype=np.float64)
+
+    timing = (speed_m_s, duration_s, time_step_s, start_distance_m)
+    run = simulate(model, static_state, roads, offsets, damped, *timing, floors)
     corners = FULL_CAR_CORNERS
+    names = FULL_CAR_SIGNAL_NAMES if seat_position_m is None else (*FULL_CAR_SIGNAL_NAMES, SEAT)
     return FullCarSimulation(
         time_s=run.time_s,
         front_distance_m=run.front_distance_m,
         road_front_m=run.road_inputs_m[:, 0].copy(),
         road_rear_m=run.road_inputs_m[:, -2 if right_road is not None else 1].copy(),
         tracks=tracks,
-        signals={name: run.outputs[:, k].copy() for k, name in enumerate(FULL_CAR_SIGNAL_NAMES)},
+        signals={name: run.outputs[:, k].copy() for k, name in enumerate(names)},
         static_loads_n=(float(static[0]), float(static[1]), float(static[2]), float(static[3])),
         lift_off={corner: run.flags[:, 11 + i].copy() for i, corner in enumerate(corners)},
         lift_off_time_s={corner: run.lift_off[11 + i] for i, corner in enumerate(corners)},
-        extremes=signal_extremes(run, FULL_CAR_SIGNAL_NAMES),
+        extremes=signal_extremes(run, names),
     )

@@ -9,6 +9,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from olley.physics._checks import finite
 from olley.physics.half_car.model import (
     HalfCar,
     half_car_matrices,
@@ -31,9 +32,16 @@ SIGNAL_NAMES: tuple[str, ...] = (
     "rear_suspension_travel_m",
     "front_tire_force_n",
     "rear_tire_force_n",
+    "body_acceleration_m_s2",
+    "front_body_acceleration_m_s2",
+    "rear_body_acceleration_m_s2",
 )
-"""The simulated signals, in the order of the first 8 outputs of
-:func:`olley.physics.half_car.half_car_state_space`."""
+"""The simulated signals: the first 8 outputs of
+:func:`olley.physics.half_car.half_car_state_space`, then the body's vertical acceleration at the
+CG, over the front axle and over the rear axle."""
+
+SEAT_SIGNAL = "seat_acceleration_m_s2"
+"""The seat's signal, simulated after :data:`SIGNAL_NAMES` when a seat position is given."""
 
 
 @dataclass(frozen=True)
@@ -56,6 +64,13 @@ class HalfCarSimulation:
         Wheel hop z_wf, z_wr [m], up positive.
     front_suspension_travel_m, rear_suspension_travel_m : ndarray
         z − l_f θ − z_wf and z + l_r θ − z_wr [m] (positive = extension).
+    body_acceleration_m_s2 : ndarray
+        Vertical acceleration of the body at the CG z̈ [m/s²], from the equations of motion.
+    front_body_acceleration_m_s2, rear_body_acceleration_m_s2 : ndarray
+        Vertical acceleration of the body over the front axle z̈ − l_f θ̈ and over the rear axle
+        z̈ + l_r θ̈ [m/s²].
+    seat_acceleration_m_s2 : ndarray or None
+        Vertical acceleration of the seat at x from the CG z̈ − x θ̈ [m/s²]; None without a seat.
     front_tire_force_n, rear_tire_force_n : ndarray
         Dynamic tire force k_t (z0 − z_w) + c_t (ż0 − ż_w) [N], compression positive. ż0 is the
         road's velocity just before the sample (its left limit, where a step's rise begins or
@@ -69,7 +84,8 @@ class HalfCarSimulation:
         negative, the tire would leave the ground. A lift-off shorter than a step is not missed.
         (The linear model keeps the tire in contact; the flag marks where that assumption fails.)
     extremes : dict of str to SignalExtremes
-        The extremes of each signal of :data:`SIGNAL_NAMES` over the continuous time.
+        The extremes of each signal of :data:`SIGNAL_NAMES` (and of the seat's, with a seat)
+        over the continuous time.
     front_lift_off_time_s, rear_lift_off_time_s : float or None
         When the tire first leaves the ground [s]; None if it never does.
     """
@@ -86,6 +102,10 @@ class HalfCarSimulation:
     rear_suspension_travel_m: FloatArray
     front_tire_force_n: FloatArray
     rear_tire_force_n: FloatArray
+    body_acceleration_m_s2: FloatArray
+    front_body_acceleration_m_s2: FloatArray
+    rear_body_acceleration_m_s2: FloatArray
+    seat_acceleration_m_s2: FloatArray | None
     front_static_load_n: float
     rear_static_load_n: float
     front_lift_off: BoolArray
@@ -96,20 +116,28 @@ class HalfCarSimulation:
 
 
 def _half_car_model(
-    car: HalfCar,
+    car: HalfCar, seat_position_m: float | None
 ) -> tuple[LinearModel, Callable[[FloatArray], FloatArray], tuple[float, float], FloatArray]:
-    """The half car's state space with its :data:`SIGNAL_NAMES` outputs, its static state on
-    the road q = K⁻¹ K_0 z_0, the static tire loads and the lift-off floors (−static load on
-    the tire forces, Wong Fig 7.7)."""
+    """The half car's state space with its :data:`SIGNAL_NAMES` outputs (and the seat's
+    acceleration last, with a seat), its static state on the road q = K⁻¹ K_0 z_0, the static
+    tire loads and the lift-off floors (−static load on the tire forces, Wong Fig 7.7).
+
+    The accelerations are rows of the equations of motion, q̈ = −M⁻¹(K q + C q̇) + M⁻¹(K_0 z_0 +
+    C_0 ż_0): a body point at x (forward of the CG) accelerates z̈ − x θ̈ (lecture slide "Pitch
+    and bounce")."""
     a, b, c, d = half_car_state_space(car)
-    model = LinearModel(a, b, c[: len(SIGNAL_NAMES)], d[: len(SIGNAL_NAMES)])
+    points = [0.0, car.front_axle_to_cg_m, -car.rear_axle_to_cg_m]
+    if seat_position_m is not None:
+        points.append(finite("seat_position_m", seat_position_m))
+    at = np.array([[1.0, -x] for x in points])  # (z̈, θ̈) → the point's acceleration
+    model = LinearModel(a, b, np.vstack([c[:8], at @ c[8:10]]), np.vstack([d[:8], at @ d[8:10]]))
     mats = half_car_matrices(car)
 
     def static_state(z0: FloatArray) -> FloatArray:
         return np.asarray(np.linalg.solve(mats.stiffness, mats.road_stiffness @ z0), np.float64)
 
     front_static, rear_static = static_axle_loads_n(car)
-    floors = np.full(len(SIGNAL_NAMES), -np.inf)
+    floors = np.full(model.c.shape[0], -np.inf)
     floors[6], floors[7] = -front_static, -rear_static
     return model, static_state, (front_static, rear_static), floors
 
@@ -121,6 +149,7 @@ def simulate_half_car(
     duration_s: float,
     time_step_s: float = 0.005,
     start_distance_m: float = 0.0,
+    seat_position_m: float | None = None,
 ) -> HalfCarSimulation:
     """Simulate the half car driving over a road at constant speed.
 
@@ -134,6 +163,8 @@ def simulate_half_car(
         Time step h [s], > 0; floor(T/h) + 1 samples, at most :data:`MAX_SIMULATION_SAMPLES`.
     start_distance_m : float
         Position of the front wheel at t = 0 [m]; the rear wheel starts at start − L.
+    seat_position_m : float, optional
+        A seat x from the CG, forward positive [m]: its acceleration z̈ − x θ̈ is simulated too.
 
     Returns
     -------
@@ -166,19 +197,11 @@ def simulate_half_car(
     Lecture slides "Pitch and bounce" (a road bump, Gillespie Fig 5.35) and "wheelbase
     filtering" (rear input delayed by L/V, Gillespie Fig 5.29); Wong Fig 7.3, Fig 7.7; Van Loan.
     """
-    model, static_state, (front_static, rear_static), floors = _half_car_model(car)
-    tire_damped = car.front.tire_damping_n_s_per_m > 0.0 or car.rear.tire_damping_n_s_per_m > 0.0
+    model, static_state, (front_static, rear_static), floors = _half_car_model(car, seat_position_m)
+    damped = car.front.tire_damping_n_s_per_m > 0.0 or car.rear.tire_damping_n_s_per_m > 0.0
+    timing = (speed_m_s, duration_s, time_step_s, start_distance_m)
     run = simulate(
-        model,
-        static_state,
-        [road, road],
-        [0.0, -car.wheelbase_m],
-        tire_damped,
-        speed_m_s,
-        duration_s,
-        time_step_s,
-        start_distance_m,
-        floors,
+        model, static_state, [road, road], [0.0, -car.wheelbase_m], damped, *timing, floors
     )
     return HalfCarSimulation(
         time_s=run.time_s,
@@ -186,11 +209,14 @@ def simulate_half_car(
         road_front_m=run.road_inputs_m[:, 0].copy(),
         road_rear_m=run.road_inputs_m[:, 1].copy(),
         **{name: run.outputs[:, k].copy() for k, name in enumerate(SIGNAL_NAMES)},
+        seat_acceleration_m_s2=None if seat_position_m is None else run.outputs[:, -1].copy(),
         front_static_load_n=front_static,
         rear_static_load_n=rear_static,
         front_lift_off=run.flags[:, 6].copy(),
         rear_lift_off=run.flags[:, 7].copy(),
-        extremes=signal_extremes(run, SIGNAL_NAMES),
+        extremes=signal_extremes(
+            run, SIGNAL_NAMES if seat_position_m is None else (*SIGNAL_NAMES, SEAT_SIGNAL)
+        ),
         front_lift_off_time_s=run.lift_off[6],
         rear_lift_off_time_s=run.lift_off[7],
     )

@@ -5,6 +5,7 @@ equations of motion written out here."""
 from __future__ import annotations
 
 import math
+import os
 import re
 import socket
 import struct
@@ -226,3 +227,97 @@ def test_the_figure_example_writes_a_png(tmp_path: Path, out_name: str | None) -
         r = math.sqrt(math.sqrt(1.0 + 8.0 * zeta**2) - 1.0) / (2.0 * zeta)
         t = math.sqrt((1 + (2 * zeta * r) ** 2) / ((1 - r**2) ** 2 + (2 * zeta * r) ** 2))
         assert abs(float(ratio) - r) <= 2e-3 and abs(float(value) - t) <= 2e-3
+
+
+# --- 06: the typed client ------------------------------------------------------------------
+
+
+def _quarter_car_transmissibility(car: dict[str, float], f_hz: float) -> float:
+    """|Z1/Z0| of a quarter car from its two equations of motion (as :func:`_body_transmissibility`,
+    with the car's own values and a tire damper c_t)."""
+    w = 2.0 * math.pi * f_hz
+    k = car["spring_rate_n_per_m"] + 1j * w * car["damping_n_s_per_m"]
+    kt = car["tire_rate_n_per_m"] + 1j * w * car.get("tire_damping_n_s_per_m", 0.0)
+    m_s, m_us = car["sprung_mass_kg"], car["unsprung_mass_kg"]
+    return abs(kt * k / ((k - m_s * w**2) * (k + kt - m_us * w**2) - k**2))
+
+
+@pytest.mark.slow  # generating the client takes a few seconds
+def test_the_typed_client_example_runs_the_four_tasks(api_url: str) -> None:
+    """06_typed_client.py, with a client it generates from the running API's spec:
+    1. the peak against the closed-form |Z1/Z0| of the preset's quarter car, maximised here;
+    2. the best damper of the sweep is within the travel limit, and every softer-riding damper
+       of the grid breaks it (each checked through /quarter-car/random-response);
+    3. the body's peak acceleration against the second difference of the bounce that the API
+       gives at a 0.5 ms step (central differences, accurate to ~1e-4 of the peak);
+    4. the 422 names the field, its unit and its bound."""
+    generator = Path(sys.executable).parent / "openapi-python-client"
+    if not generator.exists():
+        pytest.skip("openapi-python-client is not installed (a test extra)")
+    env = {**os.environ, "PATH": f"{generator.parent}{os.pathsep}{os.environ.get('PATH', '')}"}
+    done = subprocess.run(
+        [
+            sys.executable,
+            str(ROOT / "examples" / "06_typed_client.py"),
+            "--api",
+            api_url,
+            "--generate",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        check=True,
+        env=env,
+    )
+    out = done.stdout
+    presets = httpx.get(f"{api_url}/api/v1/presets").json()["presets"]
+    car = next(p for p in presets if p["key"] == "lecture-quarter-car")["quarter_car"]
+    value, hz = _numbers(rf"1\. body transmissibility peak: {NUMBER} at {NUMBER} Hz", out)
+    best = minimize_scalar(
+        lambda f: -_quarter_car_transmissibility(car, f),
+        bounds=(0.5, 2.0),
+        method="bounded",
+        options={"xatol": 1e-9},
+    )
+    assert abs(hz - best.x) <= 1e-4 and abs(value + best.fun) <= 1e-4
+
+    damping, comfort, travel_mm = _numbers(
+        rf"2\. best damper of 12: {NUMBER} N·s/m, a_w {NUMBER} m/s², travel {NUMBER} mm", out
+    )
+    assert travel_mm <= 15.0
+    sedan = next(p for p in presets if p["key"] == "sedan")["quarter_car"]
+    for c in (500.0 * k for k in range(1, 13)):
+        r = httpx.post(
+            f"{api_url}/api/v1/quarter-car/random-response",
+            json={
+                "vehicle": {**sedan, "damping_n_s_per_m": c},
+                "road": {"kind": "iso8608", "road_class": "C"},
+                "speed_m_s": 20.0,
+            },
+        ).json()
+        if r["weighted_body_acceleration_rms_m_s2"] < comfort - 5e-4:
+            assert r["suspension_travel_rms_m"] > 0.015, c
+    assert damping in [500.0 * k for k in range(1, 13)]
+
+    peak, when, _seat = _numbers(
+        rf"3\. bump: body acceleration {NUMBER} m/s² at {NUMBER} s, seat {NUMBER} m/s²", out
+    )
+    fine = httpx.post(
+        f"{api_url}/api/v1/half-car/simulate",
+        json={
+            "preset": "lecture-half-car",
+            "road": {"kind": "bump", "height_m": 0.05, "length_m": 0.5, "start_m": 5.0},
+            "speed_m_s": 10.0,
+            "duration_s": 3.0,
+            "time_step_s": 0.0005,
+        },
+    ).json()
+    z, h = np.asarray(fine["bounce_m"]), 0.0005
+    second = (z[2:] - 2 * z[1:-1] + z[:-2]) / h**2
+    assert abs(peak - second.max()) <= 2e-3 * peak
+    assert abs(when - h * (1 + int(np.argmax(second)))) <= 2 * h
+
+    message = re.search(r"4\. HTTP 422: (.*)", out)
+    assert message, out
+    assert "spring_rate_n_per_m" in message.group(1) and "N/m" in message.group(1)
+    assert "> 0" in message.group(1)

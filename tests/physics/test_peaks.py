@@ -111,3 +111,52 @@ def test_a_curve_without_an_inner_maximum_has_no_peak() -> None:
         [],
     ]
     assert curve_peaks(curves, np.array([1.0])) == []
+
+
+def test_the_state_space_magnitudes_are_the_frequency_responses() -> None:
+    # Two ways to the same numbers: the eigenvectors of A (the peaks' evaluator) against the
+    # direct solve of (K − ω²M + jωC) Q = F (the answers' curves), to 1e-9 of each curve's peak.
+    from olley.physics.full_car import full_car_magnitudes, full_car_response
+    from olley.physics.half_car import half_car_magnitudes, half_car_response
+    from olley.physics.quarter_car import quarter_car_magnitudes
+    from olley.vehicles import PRESETS
+
+    sedan = next(p for p in PRESETS if p.key == "sedan")
+    f = np.geomspace(0.1, 40.0, 300)
+
+    def close(got: np.ndarray, expected: np.ndarray) -> None:
+        # (+1e-12: a curve that vanishes by symmetry, the in-phase roll, is rounding noise)
+        scale = 1e-9 * np.abs(expected).max() + 1e-12
+        np.testing.assert_allclose(got, np.abs(expected), rtol=0, atol=scale)
+
+    qc = quarter_car_magnitudes(CAR, NAMES)(f)
+    direct = quarter_car_response(CAR, f)
+    for k, name in enumerate(NAMES):
+        close(qc[k], getattr(direct, name))
+    names = ("bounce", "pitch", "seat_acceleration", "front_wheel", "rear_suspension_travel",
+             "rear_dynamic_tire_load")  # fmt: skip
+    hc = half_car_magnitudes(sedan.half_car, 17.0, 0.4, names)(f)
+    direct_hc = half_car_response(sedan.half_car, 17.0, f, 0.4)
+    for k, name in enumerate(names):
+        close(hc[k], getattr(direct_hc, name))
+    for inputs in ("in_phase", "anti_phase"):
+        curves = ("roll", "seat_acceleration", "suspension_travel", "dynamic_tire_load")
+        fc = full_car_magnitudes(sedan.full_car, 17.0, inputs, (0.4, 0.3), curves)(f)
+        direct_fc = full_car_response(sedan.full_car, 17.0, f, inputs, (0.4, 0.3))
+        close(fc[0], direct_fc.roll)
+        close(fc[1], direct_fc.seat_acceleration)
+        for corner in range(4):
+            close(fc[2 + corner], direct_fc.suspension_travel[corner])
+            close(fc[6 + corner], direct_fc.dynamic_tire_load[corner])
+
+
+def test_a_nearly_defective_model_is_solved_directly() -> None:
+    # A double pole (a critically damped oscillator written as two states): its eigenvectors
+    # are parallel, so each frequency is solved; |1/(jω + 1)²| in closed form.
+    from olley.physics.peaks import state_space_magnitudes
+
+    a = np.array([[0.0, 1.0], [-1.0, -2.0]])
+    b, c, d = np.array([[0.0], [1.0]]), np.array([[1.0, 0.0]]), np.zeros((1, 1))
+    f = np.geomspace(0.01, 10.0, 50)
+    got = state_space_magnitudes(a, b, c, d, lambda w: np.ones((1, w.size), complex))(f)
+    np.testing.assert_allclose(got[0], 1.0 / (1.0 + (2 * np.pi * f) ** 2), rtol=1e-12)

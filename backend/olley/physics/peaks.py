@@ -135,3 +135,62 @@ def _at(
     if f.size == 0:
         return np.zeros(0)
     return np.asarray(magnitudes(f), dtype=np.float64)[curve, np.arange(f.size)]
+
+
+ComplexArray = NDArray[np.complex128]
+_MODAL_CONDITION = 1e8  # above it the eigenvectors are too close to dependent: solve instead
+
+
+def state_space_magnitudes(
+    a: FloatArray,
+    b: FloatArray,
+    c: FloatArray,
+    d: FloatArray,
+    road: Callable[[FloatArray], ComplexArray],
+) -> Callable[[FloatArray], FloatArray]:
+    """|Y(jω)| of ẋ = A x + B u, y = C x + D u, for the road input u = road(ω), at any f.
+
+    Parameters
+    ----------
+    a, b, c, d : ndarray
+        The model, shapes (n, n), (n, m), (K, n), (K, m).
+    road : callable
+        ω [rad/s] (shape (F,)) → the inputs per unit road, shape (m, F) (e.g. (1, jω) for a
+        road displacement that also enters through its velocity).
+
+    Returns
+    -------
+    callable
+        f [Hz] (shape (F,)) → |Y|, shape (K, F): the magnitudes :func:`curve_peaks` needs.
+
+    Notes
+    -----
+    With A = V Λ V⁻¹, X = V (jω − Λ)⁻¹ V⁻¹ B u: after one eigen-decomposition each frequency
+    costs O(n (m + K)), so the search grid and the refinement are cheap. When V is
+    ill-conditioned (a nearly defective A, such as two equal critically damped modes), each
+    frequency is solved directly, (jω I − A) X = B u.
+
+    References
+    ----------
+    Franklin, Powell & Emami-Naeini, *Feedback Control of Dynamic Systems*, §7.2 (the transfer
+    function C (sI − A)⁻¹ B + D); lecture slide "Quarter car model" (the frequency response).
+    """
+    eigenvalues, vectors = np.linalg.eig(a)
+    modal = bool(np.linalg.cond(vectors) < _MODAL_CONDITION)
+    if modal:
+        into = np.linalg.solve(vectors, b.astype(np.complex128))
+        out = c @ vectors
+
+    def magnitudes(frequency_hz: FloatArray) -> FloatArray:
+        omega = 2.0 * np.pi * np.asarray(frequency_hz, dtype=np.float64)
+        u = road(omega)
+        s = 1j * omega
+        if modal:
+            x = out @ ((into @ u) / (s[None, :] - eigenvalues[:, None]))
+        else:
+            pencil = s[:, None, None] * np.eye(a.shape[0]) - a[None]
+            states = np.linalg.solve(pencil, (b @ u).T[:, :, None])[:, :, 0].T
+            x = c @ states
+        return np.asarray(np.abs(x + d @ u), dtype=np.float64)
+
+    return magnitudes

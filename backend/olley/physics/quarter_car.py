@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import cmath
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, fields, replace
 from typing import Any, Final
 
@@ -30,6 +30,7 @@ from olley_shared.vocabulary import QUARTER_CAR_PARAMETERS, QuarterCarParameter
 
 from olley.physics._checks import finite_result, frequencies_hz, non_negative, positive
 from olley.physics.constants import GRAVITY_M_S2
+from olley.physics.peaks import state_space_magnitudes
 from olley.physics.sdof import series_rate_n_per_m
 from olley.physics.spectral import PoleResidue
 
@@ -826,3 +827,47 @@ def quartic_roots(coefficients: FloatArray) -> ComplexArray:
         s[bad] = np.linalg.eigvals(companion)
     roots: ComplexArray = s.astype(np.complex128)
     return roots
+
+
+_RESPONSE_ROWS: Final[dict[str, int]] = {
+    "body": 0,
+    "wheel": 1,
+    "suspension_travel": 2,
+    "tire_deflection": 3,
+    "dynamic_tire_load": 4,
+    "body_acceleration": 5,
+}
+"""The rows of :func:`quarter_car_state_space`'s outputs of each :class:`QuarterCarResponse`
+curve."""
+
+
+def quarter_car_magnitudes(
+    car: QuarterCar, curves: Sequence[str]
+) -> Callable[[NDArray[np.float64]], NDArray[np.float64]]:
+    """|H(f)| of the :class:`QuarterCarResponse` curves named ``curves``, at any frequencies.
+
+    Parameters
+    ----------
+    car : QuarterCar
+        The quarter car.
+    curves : sequence of str
+        Attribute names of :class:`QuarterCarResponse` (``"body"``, ``"dynamic_tire_load"``...).
+
+    Returns
+    -------
+    callable
+        f [Hz] → the magnitudes, one row per curve: the same responses as
+        :func:`quarter_car_response`, from the state space (cheap at any f, for the peaks).
+
+    References
+    ----------
+    Lecture MECA0525, slide "Dynamic equations of the two dof system" (the transmissibility);
+    Wong section 7.2.
+    """
+    a, b, c, d = quarter_car_state_space(car)
+    rows = [_RESPONSE_ROWS[name] for name in curves]
+
+    def road(omega: NDArray[np.float64]) -> NDArray[np.complex128]:
+        return np.stack([np.ones_like(omega), 1j * omega])
+
+    return state_space_magnitudes(a, b, c[rows], d[rows], road)

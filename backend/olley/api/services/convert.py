@@ -395,22 +395,6 @@ def table_curves(
     return [(magnitude, phase, getattr(result, name)) for magnitude, phase, name in table]
 
 
-def table_peaks(
-    table: Sequence[tuple[str, str, str]],
-    response: Callable[[FloatArray], object],
-    frequency_hz: ArrayLike,
-) -> Peaks:
-    """The ``peaks`` of a table's magnitude curves, ``response(f)`` being the core's result at
-    any frequencies f (the model itself)."""
-
-    def magnitudes(f: FloatArray) -> FloatArray:
-        at = response(f)
-        stacked = np.stack([np.asarray(getattr(at, name)) for _, _, name in table])
-        return np.asarray(np.abs(stacked), dtype=np.float64)
-
-    return peaks_out([name for name, _, _ in table], magnitudes, frequency_hz)
-
-
 def _quarter_car_curves(result: core_quarter_car.QuarterCarResponse) -> dict[str, Any]:
     curves: dict[str, Any] = {"frequency_hz": finite_list(result.frequency_hz, "frequency_hz")}
     curves |= complex_curves(table_curves(QUARTER_CAR_CURVES, result))

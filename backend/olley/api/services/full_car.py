@@ -123,19 +123,10 @@ def _corner_magnitudes(r: core.FullCarResponse) -> FloatArray:
 def frequency_response_of(
     car: core.FullCar, body: FullCarFrequencyRequest
 ) -> FullCarFrequencyResponse:
-    grid = convert.grid(body)
-
-    def response(f: FloatArray) -> core.FullCarResponse:
-        return core.full_car_response(
-            car, body.speed_m_s, f, body.inputs, (body.seat_x_m, body.seat_y_m)
-        )
-
-    def magnitudes(f: FloatArray) -> FloatArray:
-        at = response(f)
-        body_curves = [np.abs(getattr(at, name)) for _, _, name in _BODY_CURVES]
-        return np.concatenate([np.stack(body_curves), _corner_magnitudes(at)])
-
-    r = response(grid)
+    grid, seat = convert.grid(body), (body.seat_x_m, body.seat_y_m)
+    r = core.full_car_response(car, body.speed_m_s, grid, body.inputs, seat)
+    curves = [*(name for _, _, name in _BODY_CURVES), "suspension_travel", "dynamic_tire_load"]
+    magnitudes = core.full_car_magnitudes(car, body.speed_m_s, body.inputs, seat, curves)
     corners = _corner_magnitudes(r)
     # A symmetric car's roll on one road, and its bounce, pitch and centred seat on opposite
     # roads, vanish: below 1e-9 of the travels (per metre of road; ω² more for the seat) a

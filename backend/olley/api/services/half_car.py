@@ -32,6 +32,7 @@ from olley.physics.half_car import (
     HalfCar,
     HalfCarEquivalents,
     half_car_equivalents,
+    half_car_magnitudes,
     half_car_modes,
     half_car_response,
 )
@@ -66,11 +67,11 @@ def frequency_response(body: HalfCarFrequencyRequest) -> HalfCarFrequencyRespons
 def frequency_response_of(car: HalfCar, body: HalfCarFrequencyRequest) -> HalfCarFrequencyResponse:
     grid = convert.grid(body)
     result = half_car_response(car, body.speed_m_s, grid, body.seat_position_m)
-    peaks = convert.table_peaks(
-        convert.HALF_CAR_CURVES,
-        lambda f: half_car_response(car, body.speed_m_s, f, body.seat_position_m),
-        grid,
+    table = convert.HALF_CAR_CURVES
+    magnitudes = half_car_magnitudes(
+        car, body.speed_m_s, body.seat_position_m, [curve for _, _, curve in table]
     )
+    peaks = convert.peaks_out([name for name, _, _ in table], magnitudes, grid)
     return convert.half_car_curves(result, body.speed_m_s, peaks)
 
 

@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+import numpy as np
 from olley_shared.schemas.pitch_bounce import PitchBounceModesRequest, PitchBounceModesResponse
 from olley_shared.schemas.wheelbase import WheelbaseFilterRequest, WheelbaseFilterResponse
 
 from olley.api.services import convert
+from olley.api.services.convert import FloatArray
 from olley.physics.olley_rules import olley_rules, ride_frequency_balance
 from olley.physics.pitch_bounce import PitchBounceVehicle
 from olley.physics.pitch_bounce import pitch_bounce_modes as core_pitch_bounce_modes
@@ -30,9 +32,10 @@ def modes_of(
 def wheelbase_filter_answer(body: WheelbaseFilterRequest) -> WheelbaseFilterResponse:
     """``POST /wheelbase-filter``."""
     grid = convert.grid(body)
-    peaks = convert.table_peaks(
-        (("bounce_gain", "", "bounce_gain"), ("pitch_gain", "", "pitch_gain")),
-        lambda f: wheelbase_filter(body.wheelbase_m, body.speed_m_s, f),
-        grid,
-    )
+
+    def gains(f: FloatArray) -> FloatArray:
+        at = wheelbase_filter(body.wheelbase_m, body.speed_m_s, f)
+        return np.stack([at.bounce_gain, at.pitch_gain])
+
+    peaks = convert.peaks_out(["bounce_gain", "pitch_gain"], gains, grid)
     return convert.wheelbase(wheelbase_filter(body.wheelbase_m, body.speed_m_s, grid), peaks)

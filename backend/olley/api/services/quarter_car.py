@@ -26,6 +26,7 @@ from olley.physics import random_response as core_random
 from olley.physics.quarter_car import (
     QuarterCar,
     parameter_study,
+    quarter_car_magnitudes,
     quarter_car_modes,
     quarter_car_response,
 )
@@ -54,9 +55,9 @@ def frequency_response_of(
 
 def peaks_of(car: QuarterCar, frequency_hz: FloatArray) -> convert.Peaks:
     """The maxima of the quarter car's magnitude curves over the grid's range, on the model."""
-    return convert.table_peaks(
-        convert.QUARTER_CAR_CURVES, lambda f: quarter_car_response(car, f), frequency_hz
-    )
+    table = convert.QUARTER_CAR_CURVES
+    magnitudes = quarter_car_magnitudes(car, [curve for _, _, curve in table])
+    return convert.peaks_out([name for name, _, _ in table], magnitudes, frequency_hz)
 
 
 def parameter_study_answer(

@@ -62,7 +62,12 @@ from olley.physics.full_car.random_road import (
     full_car_random_response,
     isotropic_coherency,
 )
-from olley.physics.full_car.response import FullCarResponse, InputKind, full_car_response
+from olley.physics.full_car.response import (
+    FullCarResponse,
+    InputKind,
+    full_car_magnitudes,
+    full_car_response,
+)
 
 __all__ = [
     "CORNERS",
@@ -80,6 +85,7 @@ __all__ = [
     "IsotropicRoadError",
     "corner_outputs",
     "full_car_equivalents",
+    "full_car_magnitudes",
     "full_car_matrices",
     "full_car_modes",
     "full_car_random_response",

@@ -4,6 +4,7 @@ lecture "Pitch and bounce").
 
 from __future__ import annotations
 
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -22,8 +23,11 @@ from olley.physics.full_car.model import (
     ComplexArray,
     FloatArray,
     FullCar,
+    corner_outputs,
     full_car_matrices,
+    full_car_state_space,
 )
+from olley.physics.peaks import state_space_magnitudes
 
 InputKind = FullCarInputs
 
@@ -124,3 +128,52 @@ def full_car_response(
         suspension_travel=travel,
         dynamic_tire_load=load,
     )
+
+
+def full_car_magnitudes(
+    car: FullCar,
+    speed_m_s: float,
+    inputs: InputKind,
+    seat_position_m: tuple[float, float],
+    curves: Sequence[str],
+) -> Callable[[FloatArray], FloatArray]:
+    """|H(f)| of the :class:`FullCarResponse` curves named ``curves``, at any frequencies.
+
+    ``"suspension_travel"`` and ``"dynamic_tire_load"`` give four rows each (the corners, in
+    :data:`CORNERS` order), the others one. The same responses as :func:`full_car_response`,
+    from the state space of :func:`full_car_state_space` with the corner inputs
+    z_0 = (1, ±1, e, ±e), e = e^{−jωL/V}, and their rates jω z_0: cheap at any f, for the peaks.
+
+    References
+    ----------
+    Wong Fig 7.3; lecture "wheelbase filtering" (Gillespie Fig 5.29).
+    """
+    positive("speed_m_s", speed_m_s)
+    x, y = (finite("seat_position_m", v) for v in seat_position_m)
+    if inputs not in ("in_phase", "anti_phase"):
+        raise ValueError('inputs must be "in_phase" or "anti_phase"')
+    a, b = full_car_state_space(car)
+    corner_c, corner_d = corner_outputs(full_car_matrices(car))
+    unit = np.eye(14)
+    rows: dict[str, tuple[FloatArray, FloatArray]] = {
+        "bounce": (unit[:1], np.zeros((1, 8))),
+        "pitch": (unit[1:2], np.zeros((1, 8))),
+        "roll": (unit[2:3], np.zeros((1, 8))),
+        "seat_acceleration": (
+            (a[7] - x * a[8] + y * a[9])[None],
+            (b[7] - x * b[8] + y * b[9])[None],
+        ),
+        "suspension_travel": (corner_c[:4], corner_d[:4]),
+        "dynamic_tire_load": (corner_c[4:], corner_d[4:]),
+    }
+    c = np.concatenate([rows[name][0] for name in curves])
+    d = np.concatenate([rows[name][1] for name in curves])
+    sign = 1.0 if inputs == "in_phase" else -1.0
+    delay_s = car.wheelbase_m / speed_m_s
+
+    def road(omega: FloatArray) -> ComplexArray:
+        rear = np.exp(-1j * omega * delay_s)
+        z0 = np.stack([np.ones_like(rear), sign * np.ones_like(rear), rear, sign * rear])
+        return np.concatenate([z0, 1j * omega * z0])
+
+    return state_space_magnitudes(a, b, c, d, road)

@@ -62,6 +62,7 @@ from olley.physics.half_car.modes import (
 )
 from olley.physics.half_car.response import (
     HalfCarResponse,
+    half_car_magnitudes,
     half_car_response,
 )
 
@@ -84,6 +85,7 @@ __all__ = [
     "effective_ride_rate_n_per_m",
     "half_car_arrays",
     "half_car_equivalents",
+    "half_car_magnitudes",
     "half_car_matrices",
     "half_car_matrices_batch",
     "half_car_modes",

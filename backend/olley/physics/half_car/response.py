@@ -4,6 +4,7 @@ road inputs (slide "wheelbase filtering", Gillespie Fig 5.29; Wong Fig 7.3).
 
 from __future__ import annotations
 
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -20,7 +21,9 @@ from olley.physics.half_car.model import (
     FloatArray,
     HalfCar,
     half_car_matrices,
+    half_car_state_space,
 )
+from olley.physics.peaks import state_space_magnitudes
 
 
 @dataclass(frozen=True)
@@ -143,3 +146,46 @@ def half_car_response(
         rear_dynamic_tire_load=rear_tire * (road[:, 1] - rear_wheel),
         seat_position_m=float(seat_position_m),
     )
+
+
+_RESPONSE_ROWS: dict[str, int] = {
+    "bounce": 0,
+    "pitch": 1,
+    "front_wheel": 2,
+    "rear_wheel": 3,
+    "front_suspension_travel": 4,
+    "rear_suspension_travel": 5,
+    "front_dynamic_tire_load": 6,
+    "rear_dynamic_tire_load": 7,
+}
+"""The rows of :func:`half_car_state_space`'s outputs of each :class:`HalfCarResponse` curve
+(the seat's acceleration is z̈ − x θ̈, rows 8 and 9)."""
+
+
+def half_car_magnitudes(
+    car: HalfCar, speed_m_s: float, seat_position_m: float, curves: Sequence[str]
+) -> Callable[[FloatArray], FloatArray]:
+    """|H(f)| of the :class:`HalfCarResponse` curves named ``curves``, at any frequencies.
+
+    The same responses as :func:`half_car_response` (per metre of front road, the rear input
+    delayed by L/V), from the state space of :func:`half_car_state_space` with the inputs
+    u = (1, e^{−jωL/V}, jω, jω e^{−jωL/V}): cheap at any f, for the peaks.
+
+    References
+    ----------
+    Lecture slides "Pitch and bounce" and "wheelbase filtering" (Gillespie Fig 5.29); Wong
+    Fig 7.3 and Fig 7.7.
+    """
+    positive("speed_m_s", speed_m_s)
+    x = finite("seat_position_m", seat_position_m)
+    a, b, c, d = half_car_state_space(car)
+    seat_c, seat_d = c[8] - x * c[9], d[8] - x * d[9]
+    pick_c = [seat_c if name == "seat_acceleration" else c[_RESPONSE_ROWS[name]] for name in curves]
+    pick_d = [seat_d if name == "seat_acceleration" else d[_RESPONSE_ROWS[name]] for name in curves]
+    delay_s = car.wheelbase_m / speed_m_s
+
+    def road(omega: FloatArray) -> ComplexArray:
+        rear = np.exp(-1j * omega * delay_s)
+        return np.stack([np.ones_like(rear), rear, 1j * omega, 1j * omega * rear])
+
+    return state_space_magnitudes(a, b, np.stack(pick_c), np.stack(pick_d), road)

@@ -10,6 +10,7 @@ the model itself, so that a peak's frequency and value depend on the model only.
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -41,14 +42,18 @@ class Peak:
     value: float
 
 
+@functools.lru_cache(maxsize=64)
 def _search_grid(f_min_hz: float, f_max_hz: float) -> FloatArray:
     """:data:`SEARCH_POINTS` points over the range, log-spaced (from 0 Hz: 0, then log-spaced
     from f_max·1e-6). It depends on the range only, not on the answer's points: merging the
     two would put points 1e-12 apart, whose rounding noise makes false maxima."""
     if f_min_hz > 0.0:
-        return np.geomspace(f_min_hz, f_max_hz, SEARCH_POINTS)
-    low = f_max_hz * 1e-6
-    return np.concatenate([[0.0], np.geomspace(low, f_max_hz, SEARCH_POINTS - 1)])
+        grid = np.geomspace(f_min_hz, f_max_hz, SEARCH_POINTS)
+    else:
+        low = f_max_hz * 1e-6
+        grid = np.concatenate([[0.0], np.geomspace(low, f_max_hz, SEARCH_POINTS - 1)])
+    grid.flags.writeable = False  # shared by every call with this range
+    return grid
 
 
 def curve_peaks(
@@ -103,28 +108,31 @@ def curve_peaks(
     curve, index = np.nonzero(inner)
     index = index + 1
     # Successive parabolic interpolation on every bracket at once: the curve at x − h, x and
-    # x + h, x moved to the vertex of their parabola (within the three points), h shrunk.
+    # x + h, x moved to the vertex of their parabola (within the three points), h shrunk. The
+    # answer is the highest point evaluated (the last vertex, but for a flat top).
     x = search[index]
     h = 0.5 * (search[index + 1] - search[index - 1])
-    best_f, best_value = x.copy(), values[curve, index]
+    rows = np.concatenate([curve, curve, curve])
+    tried_f, tried_v = [x], [values[curve, index]]
     for _ in range(_ITERATIONS):
-        y = _at(magnitudes, np.tile(curve, 3), np.concatenate([x - h, x, x + h]))
-        n = x.size
-        below, middle, above = y[:n], y[n : 2 * n], y[2 * n :]
-        for f, v in ((x - h, below), (x, middle), (x + h, above)):
-            higher = v > best_value
-            best_f, best_value = np.where(higher, f, best_f), np.where(higher, v, best_value)
-        curvature = below - 2.0 * middle + above
+        f3 = np.concatenate([x - h, x, x + h])
+        y = _at(magnitudes, rows, f3).reshape(3, -1)
+        tried_f.append(f3.reshape(3, -1))
+        tried_v.append(y)
+        curvature = y[0] - 2.0 * y[1] + y[2]
         with np.errstate(divide="ignore", invalid="ignore"):
-            shift = np.where(curvature < 0.0, 0.5 * h * (below - above) / curvature, 0.0)
+            shift = np.where(curvature < 0.0, 0.5 * h * (y[0] - y[2]) / curvature, 0.0)
         x = x + np.clip(shift, -h, h)
         h = h / _SHRINK
-    value = _at(magnitudes, curve, x)
-    higher = value > best_value
-    best_f, best_value = np.where(higher, x, best_f), np.where(higher, value, best_value)
+    tried_f.append(x)
+    tried_v.append(_at(magnitudes, curve, x))
+    all_f, all_v = np.vstack(tried_f), np.vstack(tried_v)
+    best = np.argmax(all_v, axis=0)
+    columns = np.arange(curve.size)
+    best_f, best_value = all_f[best, columns].tolist(), all_v[best, columns].tolist()
     found: list[list[Peak]] = [[] for _ in range(values.shape[0])]
-    for k, f, v in zip(curve, best_f, best_value, strict=True):
-        found[int(k)].append(Peak(float(f), float(v)))
+    for k, f, v in zip(curve.tolist(), best_f, best_value, strict=True):
+        found[k].append(Peak(f, v))
     return found
 
 

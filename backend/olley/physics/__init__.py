@@ -28,5 +28,7 @@ full_car            7-dof full car: roll from springs, tracks and anti-roll bars
                     (package: model, modes, frequency response, random road on two tracks)
 random_response     quarter and half car on a road PSD, one or many designs; ride-limiting speed
                     (package: per model, the ride-limiting speed, the band integrals)
+nonlinear           the nonlinear corner (damper curves, stops, motion ratio, tire lift-off) and
+                    its batched RK4 engine (package: elements, engine, the quarter car)
 sweeps              design grids, the comfort–road-holding Pareto front, the best design, optimum
 """

@@ -183,6 +183,8 @@ def state_space_magnitudes(
     Franklin, Powell & Emami-Naeini, *Feedback Control of Dynamic Systems*, §7.2 (the transfer
     function C (sI − A)⁻¹ B + D); lecture slide "Quarter car model" (the frequency response).
     """
+    if not all(np.all(np.isfinite(m)) for m in (a, b, c, d)):
+        raise ValueError("the model's matrices overflow a float; use less extreme values")
     eigenvalues, vectors = np.linalg.eig(a)
     modal = bool(np.linalg.cond(vectors) < _MODAL_CONDITION)
     if modal:

@@ -311,6 +311,45 @@ def road_elevation_m(road: Road, distance_m: ArrayLike) -> NDArray[np.float64]:
     raise ValueError(f"unknown road type {type(road).__name__}")
 
 
+def road_slope(road: Road, distance_m: ArrayLike) -> NDArray[np.float64]:
+    """The road's slope dz/dx [-] at given distances: the derivative of
+    :func:`road_elevation_m`, the one just after x where it jumps (a bump's ends, a sampled
+    profile's samples); 0 on a step of no rise, whose jump has no slope.
+
+    Notes
+    -----
+    Bump dz/dx = (π h/ℓ) sin(2π(x − x0)/ℓ) on [x0, x0 + ℓ); step h/ℓ_r on [x0, x0 + ℓ_r); sine
+    (2π a/λ) cos(2πx/λ); samples: each segment's slope.
+
+    References
+    ----------
+    Lecture slides "Pitch and bounce" (road bump) and "wheelbase filtering" (sinusoidal road).
+    """
+    x = np.asarray(distance_m, dtype=np.float64)
+    if not np.all(np.isfinite(x)):
+        raise ValueError("distance_m must be finite")
+    if isinstance(road, CosineBump | Pothole):
+        height = road.height_m if isinstance(road, CosineBump) else -road.depth_m
+        u = (x - road.start_m) / road.length_m
+        inside = (u >= 0.0) & (u < 1.0)
+        slope = np.pi * height / road.length_m * np.sin(2.0 * np.pi * u)
+        return np.asarray(np.where(inside, slope, 0.0), dtype=np.float64)
+    if isinstance(road, Step):
+        if road.rise_length_m == 0.0:
+            return np.zeros_like(x)
+        inside = (x >= road.start_m) & (x < road.start_m + road.rise_length_m)
+        return np.where(inside, road.height_m / road.rise_length_m, 0.0)
+    if isinstance(road, Sine):
+        k = 2.0 * np.pi / road.wavelength_m
+        return np.asarray(road.amplitude_m * k * np.cos(k * x), dtype=np.float64)
+    if isinstance(road, SampledProfile):
+        d, e = road.distance_array_m, road.elevation_array_m
+        i = np.clip(np.searchsorted(d, x, side="right") - 1, 0, d.size - 2)
+        slope = (e[i + 1] - e[i]) / (d[i + 1] - d[i])
+        return np.asarray(np.where((x >= d[0]) & (x < d[-1]), slope, 0.0), dtype=np.float64)
+    raise ValueError(f"unknown road type {type(road).__name__}")
+
+
 def excitation_frequency_hz(road: Road, speed_m_s: float) -> float | None:
     """Return the characteristic excitation frequency of a road driven at a speed.
 

@@ -1,0 +1,399 @@
+"""The quarter car driving over a road, linear or with its nonlinear corner (lecture slide
+"Quarter car model"; Wong §7.2; Gillespie ch. 5).
+
+Without a :class:`~olley.physics.nonlinear.Nonlinear` block the car is today's linear model,
+integrated exactly (:func:`olley.physics.simulation.engine.simulate`, Van Loan). With one it goes
+through the batched RK4 engine (:mod:`olley.physics.nonlinear.engine`):
+
+    m_s z̈_s = S,   m_u z̈_u = −S + F_t − W
+
+S = −k x − r F(r ẋ) + r F_bump − r F_rebound (x = z_s − z_u; the linear damping c ẋ instead of
+the curve when the block has no damper), F_t = max(0, W + k_t (z_r − z_u) + c_t (ż_r − ż_u))
+the total tire load (or its linear form without lift-off), W = (m_s + m_u) g.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+from olley_shared.vocabulary import MAX_SIMULATION_SAMPLES
+
+from olley.physics._checks import finite, positive
+from olley.physics.nonlinear.elements import (
+    BumpStop,
+    Nonlinear,
+    ReboundStop,
+    stop_rate_bound_n_per_m,
+)
+from olley.physics.nonlinear.engine import BatchModel, run_batch, sub_steps
+from olley.physics.quarter_car import QuarterCar, quarter_car_state_space, static_tire_load_n
+from olley.physics.roads import ImpulsiveStepError, Road, Step, road_elevation_m, road_slope
+from olley.physics.simulation.engine import simulate
+from olley.physics.simulation.stepping import LinearModel
+
+FloatArray = NDArray[np.float64]
+
+SIGNALS: tuple[str, ...] = (
+    "body_m",
+    "wheel_m",
+    "suspension_travel_m",
+    "body_acceleration_m_s2",
+    "damper_velocity_m_s",
+    "damper_force_n",
+    "bump_stop_force_n",
+    "rebound_stop_force_n",
+    "tire_force_n",
+)
+"""The simulated signals, in the order of :attr:`QuarterCarRun.signals`."""
+HISTOGRAM_BINS = 20
+"""Bins of the damper-velocity histogram, symmetric about 0 (10 in compression, 10 in rebound)."""
+
+
+@dataclass(frozen=True)
+class Extremes:
+    """A signal's smallest and largest sample, and when."""
+
+    minimum: float
+    maximum: float
+    time_of_minimum_s: float
+    time_of_maximum_s: float
+
+
+@dataclass(frozen=True)
+class QuarterCarRun:
+    """The quarter car's time histories at t_k = k h, and what a tuner reads from them.
+
+    Attributes
+    ----------
+    time_s, distance_m, road_m : ndarray
+        t, the wheel's position x_0 + V t [m] and the road under it [m].
+    signals : dict of str to ndarray
+        Each of :data:`SIGNALS`: body and wheel [m], travel x [m], body acceleration [m/s²],
+        damper velocity v_d and force F(v_d) at the damper [m/s, N], the stops' forces at the
+        stops [N], the dynamic tire force [N] (compression positive; −W while airborne).
+    static_tire_load_n : float
+        W [N].
+    in_contact : ndarray of bool
+        The total tire load W + F is positive.
+    airborne_time_s, bump_stop_contact_time_s, rebound_stop_contact_time_s : float
+        Samples airborne (in contact with the stop) times h [s].
+    first_lift_off_time_s : float or None
+        The first sample airborne [s].
+    damper_energy_j : float
+        ∫ F v_d dt at the damper [J].
+    histogram_edges_m_s, histogram_time_fraction : ndarray
+        The damper velocity's histogram: :data:`HISTOGRAM_BINS` bins, the fraction of the
+        samples in each (they sum to 1).
+    extremes : dict of str to Extremes
+        Each signal's extremes over the samples.
+    sub_steps : int
+        RK4 steps per sample (0: the exact linear engine).
+    """
+
+    time_s: FloatArray
+    distance_m: FloatArray
+    road_m: FloatArray
+    signals: dict[str, FloatArray]
+    static_tire_load_n: float
+    in_contact: NDArray[np.bool_]
+    airborne_time_s: float
+    first_lift_off_time_s: float | None
+    bump_stop_contact_time_s: float
+    rebound_stop_contact_time_s: float
+    damper_energy_j: float
+    histogram_edges_m_s: FloatArray
+    histogram_time_fraction: FloatArray
+    extremes: dict[str, Extremes]
+    sub_steps: int
+
+
+def _road_inputs(
+    road: Road, start_m: float, speed_m_s: float, times_s: FloatArray
+) -> tuple[FloatArray, FloatArray]:
+    """The road under the wheel at ``times_s`` and its vertical velocity V dz/dx."""
+    x = start_m + speed_m_s * times_s
+    return road_elevation_m(road, x), speed_m_s * road_slope(road, x)
+
+
+def batch_model(cars: Sequence[QuarterCar], blocks: Sequence[Nonlinear]) -> BatchModel:
+    """N quarter cars with their nonlinear corners as the engine's arrays (coordinates
+    (z_s, z_u), one corner x = z_s − z_u, one tire on z_u)."""
+    designs = len(cars)
+    tables = [b.damper.table() if b.damper is not None else ((), ()) for b in blocks]
+    points = max(2, max(len(v) for v, _ in tables))
+    table_v = np.zeros((designs, 1, points))
+    table_f = np.zeros((designs, 1, points))
+    table_n = np.zeros((designs, 1), np.int64)
+    for i, (v, f) in enumerate(tables):
+        if v:
+            table_v[i, 0, : len(v)], table_v[i, 0, len(v) :] = v, v[-1]
+            table_f[i, 0, : len(f)], table_f[i, 0, len(f) :] = f, f[-1]
+            table_n[i, 0] = len(v)
+    k = np.array([c.spring_rate_n_per_m for c in cars])
+    c_lin = np.array(
+        [
+            0.0 if b.damper is not None else c.damping_n_s_per_m
+            for c, b in zip(cars, blocks, strict=True)
+        ]
+    )
+    unit = np.array([[1.0, -1.0], [-1.0, 1.0]])
+
+    def stop(
+        values: Sequence[BumpStop | ReboundStop | None], name: str, empty: float
+    ) -> FloatArray:
+        return np.array([[empty if s is None else getattr(s, name)] for s in values])
+
+    bumps = [b.bump_stop for b in blocks]
+    rebounds = [b.rebound_stop for b in blocks]
+    return BatchModel(
+        inverse_mass=np.array([[1.0 / c.sprung_mass_kg, 1.0 / c.unsprung_mass_kg] for c in cars]),
+        stiffness=k[:, None, None] * unit,
+        damping=c_lin[:, None, None] * unit,
+        extension=np.tile(np.array([[[1.0, -1.0]]]), (designs, 1, 1)),
+        multiplicity=np.ones((designs, 1)),
+        motion_ratio=np.array([[b.motion_ratio] for b in blocks]),
+        table_velocity_m_s=table_v,
+        table_force_n=table_f,
+        table_points=table_n,
+        bump_gap_m=stop(bumps, "gap_m", math.inf),
+        bump_rate_n_per_m=stop(bumps, "rate_n_per_m", 0.0),
+        bump_cubic_n_per_m3=np.array(
+            [[0.0 if s is None else s.cubic_rate_n_per_m3] for s in bumps]
+        ),
+        rebound_gap_m=stop(rebounds, "gap_m", math.inf),
+        rebound_rate_n_per_m=stop(rebounds, "rate_n_per_m", 0.0),
+        tire_coordinate=np.array([1], np.int64),
+        tire_rate_n_per_m=np.array([[c.tire_rate_n_per_m] for c in cars]),
+        tire_damping_n_s_per_m=np.array([[c.tire_damping_n_s_per_m] for c in cars]),
+        static_load_n=np.array([[static_tire_load_n(c)] for c in cars]),
+        lift_off=np.array([[b.tire_lift_off] for b in blocks]),
+        stop_rate_bound_n_per_m=np.array(
+            [
+                [max(stop_rate_bound_n_per_m(b.bump_stop), stop_rate_bound_n_per_m(b.rebound_stop))]
+                for b in blocks
+            ]
+        ),
+    )
+
+
+def _samples(duration_s: float, time_step_s: float) -> int:
+    """floor(T/h) + 1 samples, within :data:`MAX_SIMULATION_SAMPLES`."""
+    positive("duration_s", duration_s)
+    positive("time_step_s", time_step_s)
+    steps = duration_s / time_step_s
+    if steps < 1.0 - 1e-9:
+        raise ValueError("duration_s must be at least one time_step_s")
+    if not steps + 1e-9 < MAX_SIMULATION_SAMPLES:
+        raise ValueError(
+            f"duration_s/time_step_s + 1 = {math.floor(steps + 1e-9) + 1} samples exceeds the "
+            f"limit of {MAX_SIMULATION_SAMPLES}; use a longer time step or a shorter duration"
+        )
+    return math.floor(steps + 1e-9) + 1
+
+
+def _extremes(time_s: FloatArray, values: FloatArray) -> Extremes:
+    low, high = int(np.argmin(values)), int(np.argmax(values))
+    return Extremes(
+        float(values[low]), float(values[high]), float(time_s[low]), float(time_s[high])
+    )
+
+
+def _linear(
+    car: QuarterCar, road: Road, speed_m_s: float, samples: int, time_step_s: float, start_m: float
+) -> tuple[dict[str, FloatArray], dict[str, Extremes], float]:
+    """Today's linear quarter car, exact (Van Loan): the signals, their extremes between the
+    samples, and the damper's energy (the trapezoid of c ẋ² over the samples)."""
+    a, b, c, d = quarter_car_state_space(car)
+    rate = np.array([[0.0, 0.0, 1.0, -1.0]])  # ẋ = ż_s − ż_u
+    rows = [0, 1, 2, 5]  # body, wheel, travel, body acceleration
+    model = LinearModel(
+        a,
+        b,
+        np.vstack([c[rows], rate, c[4:5]]),
+        np.vstack([d[rows], np.zeros((1, 2)), d[4:5]]),
+    )
+    floors = np.full(6, -np.inf)
+    floors[5] = -static_tire_load_n(car)
+    run = simulate(
+        model,
+        lambda z0: np.array([z0[0], z0[0]]),
+        [road],
+        [0.0],
+        car.tire_damping_n_s_per_m > 0.0,
+        speed_m_s,
+        (samples - 1) * time_step_s,
+        time_step_s,
+        start_m,
+        floors,
+    )
+    damping = car.damping_n_s_per_m
+    names = ("body_m", "wheel_m", "suspension_travel_m", "body_acceleration_m_s2",
+             "damper_velocity_m_s", "tire_force_n")  # fmt: skip
+    signals = {name: run.outputs[:, k].copy() for k, name in enumerate(names)}
+    signals["damper_force_n"] = damping * signals["damper_velocity_m_s"]
+    signals["bump_stop_force_n"] = np.zeros(samples)
+    signals["rebound_stop_force_n"] = np.zeros(samples)
+    extremes = {
+        name: Extremes(
+            float(run.lowest[k]), float(run.highest[k]), float(run.t_low[k]), float(run.t_high[k])
+        )
+        for k, name in enumerate(names)
+    }
+    v = extremes["damper_velocity_m_s"]
+    extremes["damper_force_n"] = Extremes(
+        damping * v.minimum, damping * v.maximum, v.time_of_minimum_s, v.time_of_maximum_s
+    )
+    for name in ("bump_stop_force_n", "rebound_stop_force_n"):
+        extremes[name] = Extremes(0.0, 0.0, 0.0, 0.0)
+    power = signals["damper_force_n"] * signals["damper_velocity_m_s"]
+    energy = float(np.sum(0.5 * (power[1:] + power[:-1])) * time_step_s)
+    return signals, extremes, energy
+
+
+def _nonlinear(
+    car: QuarterCar,
+    block: Nonlinear,
+    road: Road,
+    speed_m_s: float,
+    samples: int,
+    time_step_s: float,
+    start_m: float,
+) -> tuple[dict[str, FloatArray], dict[str, Extremes], float, int]:
+    """The nonlinear quarter car by the batched RK4 engine (one design)."""
+    model = batch_model([car], [block])
+    sub = sub_steps(model, time_step_s)
+    steps = samples - 1
+    fine = np.arange(2 * steps * sub + 1, dtype=np.float64) * (time_step_s / (2 * sub))
+    elevation, velocity = _road_inputs(road, start_m, speed_m_s, fine)
+    x0 = np.array([[elevation[0], elevation[0], 0.0, 0.0]])
+    velocity[0] = 0.0  # at rest on the road, held at its height before the start
+    run = run_batch(
+        model, x0, elevation[None, :, None], velocity[None, :, None],
+        np.zeros(1, np.int64), time_step_s, steps, sub,
+    )  # fmt: skip
+    corner = run.corner[0, :, 0]
+    signals = {
+        "body_m": run.state[0, :, 0],
+        "wheel_m": run.state[0, :, 1],
+        "suspension_travel_m": corner[:, 4],
+        "body_acceleration_m_s2": run.acceleration[0, :, 0],
+        "damper_velocity_m_s": corner[:, 0],
+        "damper_force_n": corner[:, 1],
+        "bump_stop_force_n": corner[:, 2],
+        "rebound_stop_force_n": corner[:, 3],
+        "tire_force_n": run.tire[0, :, 0],
+    }
+    if block.damper is None:  # the linear damper, at the wheel
+        signals["damper_force_n"] = car.damping_n_s_per_m * corner[:, 0] / block.motion_ratio
+    time_s = np.arange(samples, dtype=np.float64) * time_step_s
+    extremes = {name: _extremes(time_s, values) for name, values in signals.items()}
+    energy = float(run.damper_energy_j[0, -1, 0])
+    if block.damper is None:
+        power = signals["damper_force_n"] * signals["damper_velocity_m_s"]
+        energy = float(np.sum(0.5 * (power[1:] + power[:-1])) * time_step_s)
+    return signals, extremes, energy, sub
+
+
+def simulate_quarter_car(
+    car: QuarterCar,
+    road: Road,
+    speed_m_s: float,
+    duration_s: float,
+    time_step_s: float = 0.001,
+    start_distance_m: float = 0.0,
+    nonlinear: Nonlinear | None = None,
+) -> QuarterCarRun:
+    """Simulate the quarter car driving over a road at constant speed.
+
+    Parameters
+    ----------
+    car : QuarterCar
+        The linear car (wheel rates, masses, its damping at the wheel).
+    road : Road
+        Bump, pothole, step, sine or sampled profile (:mod:`olley.physics.roads`).
+    speed_m_s, duration_s, time_step_s, start_distance_m : float
+        V [m/s], T [s], the output step h [s] (floor(T/h) + 1 samples) and the wheel's position
+        at t = 0 [m].
+    nonlinear : Nonlinear, optional
+        The corner's damper curve, stops, motion ratio and tire lift-off; None: today's linear
+        car, integrated exactly.
+
+    Returns
+    -------
+    QuarterCarRun
+
+    Notes
+    -----
+    The car starts at rest in its static equilibrium on the road under its wheel. See the
+    module's notes for the equations, :mod:`olley.physics.nonlinear.engine` for the scheme.
+
+    References
+    ----------
+    Lecture slide "Quarter car model"; Wong §7.2; Gillespie ch. 5.
+    """
+    positive("speed_m_s", speed_m_s)
+    finite("start_distance_m", start_distance_m)
+    samples = _samples(duration_s, time_step_s)
+    if isinstance(road, Step) and road.rise_length_m == 0.0 and car.tire_damping_n_s_per_m > 0:
+        raise ImpulsiveStepError()
+    if nonlinear is None:
+        signals, extremes, energy = _linear(
+            car, road, speed_m_s, samples, time_step_s, start_distance_m
+        )
+        sub = 0
+    else:
+        signals, extremes, energy, sub = _nonlinear(
+            car, nonlinear, road, speed_m_s, samples, time_step_s, start_distance_m
+        )
+    for name, values in signals.items():
+        if not np.all(np.isfinite(values)):
+            raise ValueError(f"{name}: the response overflows a float; use less extreme values")
+    time_s = np.arange(samples, dtype=np.float64) * time_step_s
+    distance = start_distance_m + speed_m_s * time_s
+    return _readouts(
+        time_s, distance, road_elevation_m(road, distance), signals, static_tire_load_n(car),
+        energy, extremes, sub,
+    )  # fmt: skip
+
+
+def _readouts(
+    time_s: FloatArray,
+    distance_m: FloatArray,
+    road_m: FloatArray,
+    signals: dict[str, FloatArray],
+    static_n: float,
+    energy_j: float,
+    extremes: dict[str, Extremes],
+    sub: int,
+) -> QuarterCarRun:
+    """The run with what a tuner reads: contact, airborne and stop times, the histogram."""
+    h = float(time_s[1] - time_s[0])
+    in_contact = static_n + signals["tire_force_n"] > 0.0
+    airborne = ~in_contact
+    velocity = signals["damper_velocity_m_s"]
+    reach = max(0.01, math.ceil(float(np.max(np.abs(velocity))) / 0.01) * 0.01)
+    edges = np.linspace(-reach, reach, HISTOGRAM_BINS + 1)
+    counts, _ = np.histogram(velocity, bins=edges)
+    return QuarterCarRun(
+        time_s=time_s,
+        distance_m=distance_m,
+        road_m=road_m,
+        signals=signals,
+        static_tire_load_n=static_n,
+        in_contact=in_contact,
+        airborne_time_s=float(np.count_nonzero(airborne) * h),
+        first_lift_off_time_s=float(time_s[np.argmax(airborne)]) if airborne.any() else None,
+        bump_stop_contact_time_s=float(np.count_nonzero(signals["bump_stop_force_n"] > 0.0) * h),
+        rebound_stop_contact_time_s=float(
+            np.count_nonzero(signals["rebound_stop_force_n"] > 0.0) * h
+        ),
+        damper_energy_j=energy_j,
+        histogram_edges_m_s=edges,
+        histogram_time_fraction=counts / time_s.size,
+        extremes=extremes,
+        sub_steps=sub,
+    )

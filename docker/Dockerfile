@@ -6,7 +6,8 @@ FROM python:3.11-slim
 ENV PYTHONDONTWRITEBYTECODE=1 \
     PYTHONUNBUFFERED=1 \
     PIP_NO_CACHE_DIR=1 \
-    PIP_DISABLE_PIP_VERSION_CHECK=1
+    PIP_DISABLE_PIP_VERSION_CHECK=1 \
+    NUMBA_CACHE_DIR=/app/numba-cache
 
 WORKDIR /app
 
@@ -21,9 +22,13 @@ COPY pyproject.toml README.md ./
 COPY backend ./backend
 COPY shared ./shared
 COPY frontend ./frontend
+# The nonlinear engine is compiled at build time (numba, some 30 s), into a cache the server
+# reads, so that no request waits for the compiler.
 RUN pip install --no-cache-dir --no-deps --no-build-isolation . \
     && groupadd --gid 10001 olley \
-    && useradd --create-home --uid 10001 --gid 10001 --shell /usr/sbin/nologin olley
+    && useradd --create-home --uid 10001 --gid 10001 --shell /usr/sbin/nologin olley \
+    && python -c "from olley.physics.nonlinear.quarter_car import compile_engine; compile_engine()" \
+    && chown -R 10001:10001 /app/numba-cache
 
 # Non-root (numeric, so the runtime can check it is not root).
 USER 10001:10001

@@ -88,13 +88,15 @@ def client() -> Iterator[TestClient]:
 
 
 def test_the_converted_presets_are_the_api_answer(client: TestClient) -> None:
-    from olley.api.services.presets import preset_of
+    from olley.api.services.presets import DAMPERS, preset_of
     from olley_shared.schemas.presets import PresetsResponse
 
     response = client.get("/api/v1/presets")
     assert response.status_code == 200
     answer = strict_json(response.content)
-    converted = PresetsResponse(presets=[preset_of(item) for item in PRESETS])
+    converted = PresetsResponse(
+        presets=[preset_of(item) for item in PRESETS], dampers=list(DAMPERS)
+    )
     assert answer == strict_json(converted.model_dump_json())
     # The sources keep their order through the conversion.
     for item, served in zip(PRESETS, answer["presets"], strict=True):

@@ -165,7 +165,7 @@ RENAMED_FIELDS: Final[dict[str, str]] = {
 answers, marked deprecated in the schema and holding the same values, for one release."""
 
 UNIT_SUFFIXES: Final[tuple[str, ...]] = (
-    "m", "s", "h", "hz", "n", "kg", "w", "rad", "deg",
+    "m", "s", "h", "hz", "n", "kg", "w", "j", "rad", "deg",
     "m2", "m3", "kg_m2", "m_s", "m_s2", "rad_s", "rad_s2", "m_s1_75",
     "per_m", "per_s2", "n_per_m", "n_s_per_m", "n_m_per_rad", "rad_per_m", "cycles_per_m",
     "m_per_m", "m_per_s2", "m_s2_per_m", "n_per_m3", "m2_s", "m2_per_hz", "n2_per_hz",
@@ -184,7 +184,7 @@ DIMENSIONLESS_NAMES: Final[frozenset[str]] = frozenset(
     {
         "p1", "p2",  # a road PSD's slopes
         "count", "index", "iterations", "harmonics", "order", "points", "rule", "seed",
-        "progress", "loc", "pareto_front", "feasible_pareto_front",  # counts and indices
+        "progress", "loc", "pareto_front", "feasible_pareto_front", "sub_steps",  # counts
     }
 )  # fmt: skip
 """Numeric fields without a unit: slopes, counts, indices, a job's progress in [0, 1]."""

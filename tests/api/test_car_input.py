@@ -19,6 +19,7 @@ from tests.golden.answers import documented_cases
 SPEC = create_app().openapi()
 MODEL_OF = {  # the request schemas' car model, by the vehicle schema they hold
     "QuarterCarVehicle": "quarter_car",
+    "QuarterCarNonlinearVehicle": "quarter_car",
     "HalfCarVehicle": "half_car",
     "PitchBounceVehicle": "pitch_bounce",
     "FullCarVehicle": "full_car",

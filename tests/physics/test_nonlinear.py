@@ -212,7 +212,7 @@ def test_the_digressive_damper_is_its_two_slopes() -> None:
     [
         ({"velocity_m_s": (0.0, 1.0, 0.5), "force_n": (0.0, 1.0, 2.0)}, "increase strictly"),
         ({"velocity_m_s": (-1.0, 0.0, 1.0), "force_n": (0.0, 0.0, -1.0)}, "not decrease"),
-        ({"velocity_m_s": (-1.0, 1.0), "force_n": (-1.0, 1.0)}, "v = 0"),
+        ({"velocity_m_s": (-1.0, 1.0), "force_n": (-1.0, 1.0)}, "needs the point"),
         ({"velocity_m_s": (-1.0, 0.0, 1.0), "force_n": (-1.0, 0.0)}, "one force per"),
     ],
 )

@@ -37,6 +37,7 @@ from olley.api.routes import (
     tire,
     wheelbase,
 )
+from olley.api.services.quarter_car import compile_in_background
 
 API_PREFIX = "/api/v1"
 
@@ -101,6 +102,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
         # Size the thread pool of the plain-def routes (per event loop, so set at startup).
         anyio.to_thread.current_default_thread_limiter().total_tokens = settings.worker_threads
+        compile_in_background()  # the nonlinear engine, before its first request
         yield
 
     app = FastAPI(

@@ -11,6 +11,7 @@ Modules
 preset   the Preset dataclass; the pitch-bounce model and quarter car every preset derives alike
 lecture  the lecture's quarter-car and pitch-bounce examples, as core objects and as presets
 typical  the design targets of the typical cars and the builder of their presets
+dampers  real dampers as tables (Project Chrono's HMMWV shocks), with their sources
 
 References
 ----------
@@ -21,6 +22,7 @@ Ground Vehicles*, 3rd ed., Wiley, 2001, ch. 7.
 
 from __future__ import annotations
 
+from olley.vehicles.dampers import DAMPERS, DamperPreset, damper_preset
 from olley.vehicles.lecture import pitch_bounce_preset, quarter_car_preset
 from olley.vehicles.preset import Preset
 from olley.vehicles.typical import DESIGNS, typical_preset
@@ -41,4 +43,4 @@ def preset(key: str) -> Preset:
     raise KeyError(key)
 
 
-__all__ = ["PRESETS", "Preset", "preset"]
+__all__ = ["DAMPERS", "PRESETS", "DamperPreset", "Preset", "damper_preset", "preset"]

@@ -8,6 +8,7 @@ from olley_shared.schemas.car_input import PresetModel
 from olley_shared.schemas.common import ApiModel, quantity
 from olley_shared.schemas.full_car import FullCarVehicle
 from olley_shared.schemas.half_car import HalfCarVehicle
+from olley_shared.schemas.nonlinear import TableDamperIn
 from olley_shared.schemas.pitch_bounce import PitchBounceVehicle
 from olley_shared.schemas.quarter_car import QuarterCarVehicle
 
@@ -55,7 +56,21 @@ class Preset(ApiModel):
     )
 
 
+class DamperPresetOut(ApiModel):
+    """A real damper's curve, with its source: a request names it as
+    ``{"kind": "preset", "key": ...}``."""
+
+    key: str = Field(description='Stable identifier, e.g. "hmmwv-front-shock".')
+    name: str = Field(description="Human name.")
+    description: str = Field(description="What the damper is.")
+    damper: TableDamperIn = Field(description="Its force–velocity table, at the damper.")
+    source: str = Field(description="Where the table comes from.")
+
+
 class PresetsResponse(ApiModel):
     """Answer of ``GET /api/v1/presets``."""
 
     presets: list[Preset] = Field(description="The named vehicles.")
+    dampers: list[DamperPresetOut] = Field(
+        description="Real dampers as tables, for a nonlinear corner's damper."
+    )

@@ -6,11 +6,11 @@ from fastapi import APIRouter, Response
 from olley_shared.schemas.presets import PresetsResponse
 
 from olley.api.responses import json_response
-from olley.api.services.presets import PRESETS
+from olley.api.services import presets as service
 
 router = APIRouter(tags=["presets"])
 
-_PRESETS = PresetsResponse(presets=list(PRESETS))
+_PRESETS = service.presets()
 
 
 @router.get("/presets", response_model=PresetsResponse, summary="Named vehicles")
@@ -18,5 +18,6 @@ def presets() -> Response:
     """The lecture's two worked examples, then a typical small car, sedan, sports car, SUV and
     light truck. Each preset holds the quarter-car, half-car and pitch-bounce parameters, a roll
     frequency where known, and in ``sources`` the origin of or the assumption behind every value.
+    ``dampers`` holds real damper tables with their sources, for a nonlinear corner.
     """
     return json_response(_PRESETS)

@@ -8,6 +8,10 @@ from __future__ import annotations
 from typing import Annotated
 
 from fastapi import APIRouter, Body, Response
+from olley_shared.schemas.nonlinear import (
+    QuarterCarSimulationRequest,
+    QuarterCarSimulationResponse,
+)
 from olley_shared.schemas.quarter_car import (
     LECTURE_QUARTER_CAR,
     QuarterCarFrequencyRequest,
@@ -19,7 +23,7 @@ from olley_shared.schemas.quarter_car import (
 )
 from olley_shared.schemas.random_response import QuarterCarRandomRequest, QuarterCarRandomResponse
 
-from olley.api.deps import MediaTypeDep
+from olley.api.deps import MediaTypeDep, SettingsDep
 from olley.api.responses import (
     CURVE_RESPONSES,
     ERROR_RESPONSES,
@@ -196,3 +200,91 @@ def random_response(
     for a Gaussian tire load. An undamped car (damping 0, the default) has an unbounded r.m.s.
     response: 422."""
     return json_response(quarter_car.random_response(body))
+
+
+_SIMULATE_EXAMPLES = {
+    "linear": {
+        "summary": "The sedan's quarter car over a 5 cm bump at 10 m/s: the linear car, exact",
+        "value": {
+            "preset": "sedan",
+            "road": {"kind": "bump", "height_m": 0.05, "length_m": 0.5, "start_m": 2.0},
+            "speed_m_s": 10.0,
+            "duration_s": 2.0,
+        },
+    },
+    "nonlinear": {
+        "summary": "A digressive damper, both stops and a motion ratio of 1.3 through an 8 cm "
+        "pothole at 12 m/s",
+        "value": {
+            "vehicle": {
+                "sprung_mass_kg": 400.0,
+                "unsprung_mass_kg": 40.0,
+                "spring_rate_n_per_m": 25000.0,
+                "tire_rate_n_per_m": 200000.0,
+                "nonlinear": {
+                    "motion_ratio": 1.3,
+                    "damper": {
+                        "kind": "digressive",
+                        "compression_n_s_per_m": [2500.0, 600.0],
+                        "rebound_n_s_per_m": [5000.0, 1500.0],
+                        "compression_knee_m_s": 0.1,
+                        "rebound_knee_m_s": 0.1,
+                    },
+                    "bump_stop": {"gap_m": 0.03, "rate_n_per_m": 200000.0},
+                    "rebound_stop": {"gap_m": 0.04, "rate_n_per_m": 100000.0},
+                },
+            },
+            "road": {"kind": "pothole", "depth_m": 0.08, "length_m": 0.6, "start_m": 2.0},
+            "speed_m_s": 12.0,
+            "duration_s": 1.5,
+        },
+    },
+    "hmmwv": {
+        "summary": "Chrono's HMMWV front shock (a damper preset) on a heavier corner over a "
+        "10 cm bump at 15 m/s",
+        "value": {
+            "vehicle": {
+                "sprung_mass_kg": 600.0,
+                "unsprung_mass_kg": 80.0,
+                "spring_rate_n_per_m": 60000.0,
+                "tire_rate_n_per_m": 400000.0,
+                "nonlinear": {
+                    "motion_ratio": 0.6,
+                    "damper": {"kind": "preset", "key": "hmmwv-front-shock"},
+                    "bump_stop": {
+                        "gap_m": 0.05,
+                        "rate_n_per_m": 300000.0,
+                        "cubic_rate_n_per_m3": 1e8,
+                    },
+                },
+            },
+            "road": {"kind": "bump", "height_m": 0.1, "length_m": 0.8, "start_m": 2.0},
+            "speed_m_s": 15.0,
+            "duration_s": 1.5,
+        },
+    },
+}
+
+
+@router.post(
+    "/simulate",
+    response_model=QuarterCarSimulationResponse,
+    responses=CURVE_RESPONSES,
+    summary="Time-domain response over a road, linear or with a nonlinear corner (JSON or CSV)",
+)
+def simulate(
+    body: Annotated[QuarterCarSimulationRequest, Body(openapi_examples=_SIMULATE_EXAMPLES)],
+    settings: SettingsDep,
+    media: MediaTypeDep,
+) -> Response:
+    """The quarter car driving over a road at constant speed, one value per ``time_step_s``
+    (default 1 ms): body, wheel, travel, the body's acceleration, the damper's velocity and
+    force, the stops' forces, the dynamic tire force and whether the tire is on the road; the
+    airborne and stop-contact times, the damper's energy and its velocity histogram.
+
+    Without ``vehicle.nonlinear`` the car is the linear one, integrated exactly (extremes found
+    between the samples). With it: a damper curve (a table, a digressive law or a damper preset
+    of ``GET /presets``), bump and rebound stops, a motion ratio and a tire that leaves the road,
+    by fourth-order Runge–Kutta at the time step, cut finer where a stop or the damper is stiff
+    (``sub_steps``). CSV (``Accept: text/csv``) holds the per-sample columns."""
+    return curve_response(quarter_car.simulate(body, settings.max_simulation_samples), media)

@@ -39,6 +39,12 @@ from olley_shared.schemas.half_car import (
     SineRoad,
     StepRoad,
 )
+from olley_shared.schemas.nonlinear import (
+    DigressiveDamperIn,
+    NonlinearIn,
+    PresetDamperIn,
+    TableDamperIn,
+)
 from olley_shared.schemas.pitch_bounce import (
     OlleyRuleOut,
     PitchBounceModeOut,
@@ -58,8 +64,10 @@ from olley_shared.schemas.wheelbase import WheelbaseFilterResponse
 from olley_shared.vocabulary import QuarterCarParameter
 from pydantic import BaseModel
 
+from olley.api.services.errors import InputError
 from olley.physics import full_car as core_full_car
 from olley.physics import half_car as core_half_car
+from olley.physics import nonlinear as core_nonlinear
 from olley.physics import pitch_bounce as core_pitch_bounce
 from olley.physics import quarter_car as core_quarter_car
 from olley.physics import road_psd as core_road_psd
@@ -69,6 +77,7 @@ from olley.physics.olley_rules import OlleyRule, RideFrequencyBalance
 from olley.physics.peaks import curve_peaks
 from olley.physics.simulation import HalfCarSimulation
 from olley.physics.wheelbase import WheelbaseFilter
+from olley.vehicles import damper_preset
 
 FloatArray = NDArray[np.float64]
 
@@ -172,7 +181,45 @@ def grid(request: FrequencyGrid) -> NDArray[np.float64]:
 
 def quarter_car(vehicle: QuarterCarVehicle) -> core_quarter_car.QuarterCar:
     """The core's quarter car of the schema's."""
-    return core_quarter_car.QuarterCar(**vehicle.model_dump())
+    return core_quarter_car.QuarterCar(
+        **vehicle.model_dump(include=set(QuarterCarVehicle.model_fields))
+    )
+
+
+def nonlinear(block: NonlinearIn, loc: tuple[str | int, ...]) -> core_nonlinear.Nonlinear:
+    """The core's nonlinear corner of the schema's (a damper preset resolved by its key); an
+    InputError at ``loc`` (the block's place in the request) for a key that names none."""
+    damper: core_nonlinear.Damper | None = None
+    if isinstance(block.damper, TableDamperIn):
+        damper = core_nonlinear.TableDamper(
+            tuple(block.damper.velocity_m_s), tuple(block.damper.force_n)
+        )
+    elif isinstance(block.damper, DigressiveDamperIn):
+        low_c, high_c = block.damper.compression_n_s_per_m
+        low_r, high_r = block.damper.rebound_n_s_per_m
+        damper = core_nonlinear.DigressiveDamper(
+            (low_c, high_c),
+            (low_r, high_r),
+            block.damper.compression_knee_m_s,
+            block.damper.rebound_knee_m_s,
+        )
+    elif isinstance(block.damper, PresetDamperIn):
+        try:
+            damper = damper_preset(block.damper.key).damper
+        except ValueError as error:
+            raise InputError((*loc, "damper", "key"), str(error)) from None
+    bump, rebound = block.bump_stop, block.rebound_stop
+    return core_nonlinear.Nonlinear(
+        motion_ratio=block.motion_ratio,
+        damper=damper,
+        bump_stop=None
+        if bump is None
+        else core_nonlinear.BumpStop(bump.gap_m, bump.rate_n_per_m, bump.cubic_rate_n_per_m3),
+        rebound_stop=None
+        if rebound is None
+        else core_nonlinear.ReboundStop(rebound.gap_m, rebound.rate_n_per_m),
+        tire_lift_off=block.tire_lift_off,
+    )
 
 
 def pitch_bounce_vehicle(vehicle: PitchBounceVehicle) -> core_pitch_bounce.PitchBounceVehicle:

@@ -11,7 +11,8 @@ from __future__ import annotations
 from typing import Any, cast
 
 from olley_shared.schemas.car_input import PresetModel, register_preset_resolver
-from olley_shared.schemas.presets import Preset
+from olley_shared.schemas.nonlinear import TableDamperIn
+from olley_shared.schemas.presets import DamperPresetOut, Preset, PresetsResponse
 
 from olley import vehicles
 from olley.api.services import convert
@@ -36,6 +37,27 @@ def preset_of(item: vehicles.Preset) -> Preset:
 
 PRESETS: tuple[Preset, ...] = tuple(preset_of(item) for item in vehicles.PRESETS)
 """Every preset, the lecture's examples first."""
+
+DAMPERS: tuple[DamperPresetOut, ...] = tuple(
+    DamperPresetOut(
+        key=item.key,
+        name=item.name,
+        description=item.description,
+        damper=TableDamperIn(
+            kind="table",
+            velocity_m_s=list(item.damper.velocity_m_s),
+            force_n=list(item.damper.force_n),
+        ),
+        source=item.source,
+    )
+    for item in vehicles.DAMPERS
+)
+"""Every damper preset."""
+
+
+def presets() -> PresetsResponse:
+    """``GET /presets``: the vehicles and the dampers."""
+    return PresetsResponse(presets=list(PRESETS), dampers=list(DAMPERS))
 
 
 def preset(key: str) -> Preset:

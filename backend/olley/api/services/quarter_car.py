@@ -4,10 +4,17 @@ calls with the car it converted once."""
 
 from __future__ import annotations
 
+import threading
 from dataclasses import replace
 from typing import cast
 
 from olley_shared.schemas.comfort import ComfortWords
+from olley_shared.schemas.half_car import SignalExtremesOut
+from olley_shared.schemas.nonlinear import (
+    DamperVelocityHistogram,
+    QuarterCarSimulationRequest,
+    QuarterCarSimulationResponse,
+)
 from olley_shared.schemas.quarter_car import (
     QuarterCarFrequencyRequest,
     QuarterCarFrequencyResponse,
@@ -20,9 +27,15 @@ from olley_shared.schemas.random_response import QuarterCarRandomRequest, Quarte
 
 from olley.api.services import convert
 from olley.api.services import random_answers as parts
-from olley.api.services.convert import FloatArray, finite
+from olley.api.services.convert import FloatArray, finite, finite_list
 from olley.api.services.errors import InputError
+from olley.api.services.half_car import check_samples
 from olley.physics import random_response as core_random
+from olley.physics.nonlinear.quarter_car import (
+    QuarterCarRun,
+    compile_engine,
+    simulate_quarter_car,
+)
 from olley.physics.quarter_car import (
     QuarterCar,
     parameter_study,
@@ -30,6 +43,7 @@ from olley.physics.quarter_car import (
     quarter_car_modes,
     quarter_car_response,
 )
+from olley.physics.roads import ImpulsiveStepError
 
 
 def modes(body: QuarterCarModesRequest) -> QuarterCarModesResponse:
@@ -115,3 +129,68 @@ def random_response(body: QuarterCarRandomRequest) -> QuarterCarRandomResponse:
         if body.include_ride_limiting_speed
         else None,
     )
+
+
+def simulate(body: QuarterCarSimulationRequest, max_samples: int) -> QuarterCarSimulationResponse:
+    """``POST /quarter-car/simulate``, within this server's sample cap."""
+    check_samples(body.duration_s, body.time_step_s, max_samples, ("body", "duration_s"))
+    car = convert.quarter_car(body.vehicle)
+    block = body.vehicle.nonlinear
+    corner = None if block is None else convert.nonlinear(block, ("body", "vehicle", "nonlinear"))
+    try:
+        run = simulate_quarter_car(
+            car,
+            convert.road(body.road),
+            body.speed_m_s,
+            body.duration_s,
+            body.time_step_s,
+            body.start_distance_m,
+            corner,
+        )
+    except ImpulsiveStepError as error:
+        raise InputError(("body", "road", "rise_length_m"), str(error)) from None
+    return simulation_answer(run)
+
+
+def simulation_answer(run: QuarterCarRun) -> QuarterCarSimulationResponse:
+    """The answer of a quarter-car run (every number checked finite)."""
+    curves = {name: finite_list(values, name) for name, values in run.signals.items()}
+    return QuarterCarSimulationResponse.model_construct(
+        None,
+        time_s=finite_list(run.time_s, "time_s"),
+        distance_m=finite_list(run.distance_m, "distance_m"),
+        road_m=finite_list(run.road_m, "road_m"),
+        **curves,
+        in_contact=run.in_contact.tolist(),
+        static_tire_load_n=finite(run.static_tire_load_n, "static_tire_load_n"),
+        airborne_time_s=run.airborne_time_s,
+        first_lift_off_time_s=run.first_lift_off_time_s,
+        bump_stop_contact_time_s=run.bump_stop_contact_time_s,
+        rebound_stop_contact_time_s=run.rebound_stop_contact_time_s,
+        damper_energy_j=finite(run.damper_energy_j, "damper_energy_j"),
+        damper_velocity_histogram=DamperVelocityHistogram.model_construct(
+            edges_m_s=finite_list(run.histogram_edges_m_s, "histogram edges"),
+            time_fraction=finite_list(run.histogram_time_fraction, "histogram"),
+        ),
+        extremes={
+            name: SignalExtremesOut.model_construct(
+                minimum=finite(e.minimum, name),
+                maximum=finite(e.maximum, name),
+                time_of_minimum_s=finite(e.time_of_minimum_s, name),
+                time_of_maximum_s=finite(e.time_of_maximum_s, name),
+            )
+            for name, e in run.extremes.items()
+        },
+        sub_steps=run.sub_steps,
+    )
+
+
+_COMPILING: list[threading.Thread] = []
+
+
+def compile_in_background() -> None:
+    """Compile the nonlinear engine in a thread of its own, once per process."""
+    if not _COMPILING:
+        thread = threading.Thread(target=compile_engine, name="olley-compile", daemon=True)
+        _COMPILING.append(thread)
+        thread.start()

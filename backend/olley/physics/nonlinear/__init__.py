@@ -1,5 +1,12 @@
 """The nonlinear car: damper curves, bump and rebound stops, motion ratios and a tire that
-leaves the road, integrated by one batched engine (Gillespie ch. 5; Wong §7.2)."""
+leaves the road, integrated by one batched engine (Gillespie ch. 5; Wong §7.2).
+
+Modules
+-------
+elements     the corner's parts: table and digressive dampers, bump and rebound stops, the block
+engine       the batched fixed-step RK4 loop, compiled, for any car of masses, springs and corners
+quarter_car  the quarter car on it (and, without a block, on the exact linear engine)
+"""
 
 from olley.physics.nonlinear.elements import (
     BumpStop,

@@ -11,19 +11,17 @@ the wheel as r F(v_d); a stop's deflection is measured at the stop.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
 from numpy.typing import NDArray
+from olley_shared.damper_rules import table_problem
 
 from olley.physics._checks import finite, non_negative, positive
 
 FloatArray = NDArray[np.float64]
 
-MAX_TABLE_POINTS = 200
-"""Most points of a damper table."""
 MAX_MOTION_RATIO = 3.0
 """Largest motion ratio r (damper travel per wheel travel)."""
 
@@ -51,26 +49,9 @@ class TableDamper:
     def __post_init__(self) -> None:
         v = [finite(f"velocity_m_s[{i}]", x) for i, x in enumerate(self.velocity_m_s)]
         f = [finite(f"force_n[{i}]", x) for i, x in enumerate(self.force_n)]
-        if len(v) != len(f):
-            raise ValueError(
-                f"velocity_m_s has {len(v)} points and force_n {len(f)}: give one force per "
-                "velocity"
-            )
-        if not 2 <= len(v) <= MAX_TABLE_POINTS:
-            raise ValueError(f"a damper table has 2 to {MAX_TABLE_POINTS} points, got {len(v)}")
-        for i in range(1, len(v)):
-            if not v[i] > v[i - 1]:
-                raise ValueError(
-                    f"velocity_m_s must increase strictly: point {i} ({v[i]:g} m/s) is not "
-                    f"above point {i - 1} ({v[i - 1]:g} m/s)"
-                )
-            if f[i] < f[i - 1]:
-                raise ValueError(
-                    f"force_n must not decrease: point {i} ({f[i]:g} N) is below point {i - 1} "
-                    f"({f[i - 1]:g} N); a damper never pushes with the motion"
-                )
-        if 0.0 not in v or f[v.index(0.0)] != 0.0:
-            raise ValueError("a damper table needs the point v = 0 m/s with F = 0 N")
+        problem = table_problem(v, f)
+        if problem is not None:
+            raise ValueError(problem)
         object.__setattr__(self, "velocity_m_s", tuple(v))
         object.__setattr__(self, "force_n", tuple(f))
 
@@ -243,7 +224,3 @@ def stop_rate_bound_n_per_m(stop: BumpStop | ReboundStop | None, reach_m: float 
         return 0.0
     cubic = stop.cubic_rate_n_per_m3 if isinstance(stop, BumpStop) else 0.0
     return float(stop.rate_n_per_m + 3.0 * cubic * reach_m**2)
-
-
-def _is_finite(value: float) -> bool:
-    return math.isfinite(value)

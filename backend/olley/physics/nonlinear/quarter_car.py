@@ -27,11 +27,19 @@ from olley.physics.nonlinear.elements import (
     BumpStop,
     Nonlinear,
     ReboundStop,
+    TableDamper,
     stop_rate_bound_n_per_m,
 )
 from olley.physics.nonlinear.engine import BatchModel, run_batch, sub_steps
 from olley.physics.quarter_car import QuarterCar, quarter_car_state_space, static_tire_load_n
-from olley.physics.roads import ImpulsiveStepError, Road, Step, road_elevation_m, road_slope
+from olley.physics.roads import (
+    ImpulsiveStepError,
+    Road,
+    Sine,
+    Step,
+    road_elevation_m,
+    road_slope,
+)
 from olley.physics.simulation.engine import simulate
 from olley.physics.simulation.stepping import LinearModel
 
@@ -397,3 +405,17 @@ def _readouts(
         extremes=extremes,
         sub_steps=sub,
     )
+
+
+def compile_engine() -> None:
+    """Compile the engine's loop (numba), or load it from numba's cache: a 2-step run of a
+    nonlinear quarter car, so that the first request does not wait for the compiler (some 30 s
+    without a cache, 0.2 s with one)."""
+    car = QuarterCar(
+        sprung_mass_kg=400.0,
+        unsprung_mass_kg=40.0,
+        spring_rate_n_per_m=25_000.0,
+        tire_rate_n_per_m=200_000.0,
+    )
+    block = Nonlinear(damper=TableDamper((-1.0, 0.0, 1.0), (-1.0, 0.0, 1.0)))
+    simulate_quarter_car(car, Sine(0.01, 5.0), 10.0, 0.002, nonlinear=block)

@@ -1,0 +1,229 @@
+"""The nonlinear corner (damper curves, stops, motion ratio, tire lift-off) and the quarter
+car's time simulation with it (``POST /api/v1/quarter-car/simulate``)."""
+
+from __future__ import annotations
+
+from typing import Annotated, Literal, Self
+
+from pydantic import ConfigDict, Field, model_validator
+
+from olley_shared.damper_rules import MAX_TABLE_POINTS, table_problem
+from olley_shared.schemas.car_input import CarRequest
+from olley_shared.schemas.common import ApiModel, quantity
+from olley_shared.schemas.half_car import SignalExtremesOut, SimulationRun
+from olley_shared.schemas.quarter_car import QuarterCarVehicle
+
+
+class TableDamperIn(ApiModel):
+    """A damper's force against its velocity, from a dyno table: linear between the points,
+    extended along the end segments' slopes."""
+
+    kind: Literal["table"] = Field(description='"table".')
+    velocity_m_s: list[Annotated[float, Field(strict=True, ge=-100.0, le=100.0)]] = Field(
+        min_length=2,
+        max_length=MAX_TABLE_POINTS,
+        description="Damper velocities [m/s], strictly increasing, extension (rebound) "
+        f"positive, one of them 0; 2 to {MAX_TABLE_POINTS} points, each in [−100, 100] m/s.",
+    )
+    force_n: list[Annotated[float, Field(strict=True, ge=-1e7, le=1e7)]] = Field(
+        min_length=2,
+        max_length=MAX_TABLE_POINTS,
+        description="The forces at those velocities [N], non-decreasing, positive resisting "
+        "extension, 0 at v = 0; each in [−1e7, 1e7] N.",
+    )
+
+    @model_validator(mode="after")
+    def _a_damper(self) -> Self:
+        problem = table_problem(self.velocity_m_s, self.force_n)
+        if problem is not None:
+            raise ValueError(problem)
+        return self
+
+
+class DigressiveDamperIn(ApiModel):
+    """A damper of two slopes on each side: F = c_low |v| up to the knee, then
+    c_low·knee + c_high (|v| − knee), with the sign of v."""
+
+    kind: Literal["digressive"] = Field(description='"digressive".')
+    compression_n_s_per_m: list[Annotated[float, Field(strict=True, ge=0.0, le=1e8)]] = Field(
+        min_length=2, max_length=2, description="[c_low, c_high] in compression [N·s/m], ≥ 0."
+    )
+    rebound_n_s_per_m: list[Annotated[float, Field(strict=True, ge=0.0, le=1e8)]] = Field(
+        min_length=2, max_length=2, description="[c_low, c_high] in rebound [N·s/m], ≥ 0."
+    )
+    compression_knee_m_s: float = quantity("Compression knee velocity", "m/s", gt=0.0, le=10.0)
+    rebound_knee_m_s: float = quantity("Rebound knee velocity", "m/s", gt=0.0, le=10.0)
+
+
+class PresetDamperIn(ApiModel):
+    """A damper of ``GET /api/v1/presets`` (its ``dampers``), by key."""
+
+    kind: Literal["preset"] = Field(description='"preset".')
+    key: str = Field(
+        min_length=1, max_length=100, description='The damper\'s key, e.g. "hmmwv-front-shock".'
+    )
+
+
+DamperIn = Annotated[
+    TableDamperIn | DigressiveDamperIn | PresetDamperIn, Field(discriminator="kind")
+]
+"""A damper curve, chosen by its ``kind``."""
+
+
+class BumpStopIn(ApiModel):
+    """A bump stop: with δ = r (z_u − z_s) − gap > 0 it pushes apart with k δ + k₃ δ³."""
+
+    gap_m: float = quantity("Free travel before contact, at the stop", "m", ge=0.0, le=1.0)
+    rate_n_per_m: float = quantity("Rate k", "N/m", ge=0.0, le=1e9)
+    cubic_rate_n_per_m3: float = quantity("Cubic rate k₃", "N/m³", default=0.0, ge=0.0, le=1e13)
+
+
+class ReboundStopIn(ApiModel):
+    """A rebound stop: with δ = r (z_s − z_u) − gap > 0 it pulls together with k δ."""
+
+    gap_m: float = quantity("Free extension before contact, at the stop", "m", ge=0.0, le=1.0)
+    rate_n_per_m: float = quantity("Rate k", "N/m", ge=0.0, le=1e9)
+
+
+class NonlinearIn(ApiModel):
+    """The nonlinear parts of one corner. Positions from static equilibrium, up positive; the
+    extension x = z_s − z_u is positive in extension."""
+
+    motion_ratio: float = quantity(
+        "Motion ratio r: damper and stop travel per unit of wheel travel (the damper sees "
+        "r ẋ and acts at the wheel as r F)",
+        "-",
+        default=1.0,
+        gt=0.0,
+        le=3.0,
+    )
+    damper: DamperIn | None = Field(
+        default=None,
+        description="The damper curve, at the damper; it replaces damping_n_s_per_m. Default "
+        "null: the linear damping_n_s_per_m, at the wheel.",
+    )
+    bump_stop: BumpStopIn | None = Field(default=None, description="Default null: none.")
+    rebound_stop: ReboundStopIn | None = Field(default=None, description="Default null: none.")
+    tire_lift_off: bool = Field(
+        default=True,
+        description="The tire leaves the road (total load max(0, W + k_t (z_r − z_u) + c_t "
+        "(ż_r − ż_u))) instead of pulling it down, as the linear tire does. Default true.",
+    )
+
+
+class QuarterCarNonlinearVehicle(QuarterCarVehicle):
+    """The quarter car with its optional nonlinear corner."""
+
+    nonlinear: NonlinearIn | None = Field(
+        default=None,
+        description="The corner's damper curve, stops, motion ratio and tire lift-off. Default "
+        "null: today's linear car, integrated exactly.",
+    )
+
+
+class QuarterCarSimulationRequest(CarRequest, SimulationRun):
+    """Body of ``POST /api/v1/quarter-car/simulate``: the quarter car over a road."""
+
+    PRESET_MODEL = "quarter_car"
+
+    model_config = ConfigDict(
+        json_schema_extra={
+            "examples": [
+                {
+                    "preset": "sedan",
+                    "road": {"kind": "bump", "height_m": 0.05, "length_m": 0.5, "start_m": 2.0},
+                    "speed_m_s": 10.0,
+                    "duration_s": 2.0,
+                },
+                {
+                    "vehicle": {
+                        "sprung_mass_kg": 400.0,
+                        "unsprung_mass_kg": 40.0,
+                        "spring_rate_n_per_m": 25000.0,
+                        "tire_rate_n_per_m": 200000.0,
+                        "nonlinear": {
+                            "motion_ratio": 1.3,
+                            "damper": {
+                                "kind": "digressive",
+                                "compression_n_s_per_m": [2500.0, 600.0],
+                                "rebound_n_s_per_m": [5000.0, 1500.0],
+                                "compression_knee_m_s": 0.1,
+                                "rebound_knee_m_s": 0.1,
+                            },
+                            "bump_stop": {"gap_m": 0.03, "rate_n_per_m": 200000.0},
+                            "rebound_stop": {"gap_m": 0.04, "rate_n_per_m": 100000.0},
+                        },
+                    },
+                    "road": {"kind": "pothole", "depth_m": 0.08, "length_m": 0.6, "start_m": 2.0},
+                    "speed_m_s": 12.0,
+                    "duration_s": 1.5,
+                },
+            ]
+        }
+    )
+
+    vehicle: QuarterCarNonlinearVehicle = Field(description="The quarter car.")
+    time_step_s: float = quantity(
+        "Output time step (the nonlinear car's RK4 step, cut finer where a stop or the damper "
+        "is stiff)",
+        "s",
+        default=0.001,
+        gt=0.0,
+        le=1.0,
+    )
+
+
+class DamperVelocityHistogram(ApiModel):
+    """The share of time the damper spends in each velocity bin."""
+
+    edges_m_s: list[float] = Field(
+        description="The bins' edges [m/s], symmetric about 0 (compression below, rebound above)."
+    )
+    time_fraction: list[float] = Field(description="Share of the samples in each bin [-]; sum 1.")
+
+
+class QuarterCarSimulationResponse(ApiModel):
+    """Answer of ``POST /api/v1/quarter-car/simulate``: time histories at t_k = k·time_step_s."""
+
+    time_s: list[float] = Field(description="Time t [s].")
+    distance_m: list[float] = Field(description="The wheel's position along the road [m].")
+    road_m: list[float] = Field(description="The road under the wheel [m].")
+    body_m: list[float] = Field(description="Body z_s [m], up positive.")
+    wheel_m: list[float] = Field(description="Wheel z_u [m], up positive.")
+    suspension_travel_m: list[float] = Field(description="x = z_s − z_u [m], extension +.")
+    body_acceleration_m_s2: list[float] = Field(
+        description="z̈_s from the equations of motion [m/s²]."
+    )
+    damper_velocity_m_s: list[float] = Field(
+        description="At the damper, r ẋ [m/s], extension positive."
+    )
+    damper_force_n: list[float] = Field(
+        description="At the damper [N], positive resisting extension."
+    )
+    bump_stop_force_n: list[float] = Field(description="At the stop [N], ≥ 0.")
+    rebound_stop_force_n: list[float] = Field(description="At the stop [N], ≥ 0.")
+    tire_force_n: list[float] = Field(
+        description="Dynamic tire force [N], compression positive; −W while the wheel flies."
+    )
+    in_contact: list[bool] = Field(description="The total tire load W + F is positive.")
+    static_tire_load_n: float = Field(description="W = (m_s + m_u) g [N].")
+    airborne_time_s: float = Field(description="Samples airborne × time_step_s [s].")
+    first_lift_off_time_s: float | None = Field(
+        description="The first sample airborne [s]; null if the wheel never leaves the road."
+    )
+    bump_stop_contact_time_s: float = Field(description="Samples on the bump stop × step [s].")
+    rebound_stop_contact_time_s: float = Field(
+        description="Samples on the rebound stop × step [s]."
+    )
+    damper_energy_j: float = Field(description="∫ F v dt at the damper [J].")
+    damper_velocity_histogram: DamperVelocityHistogram = Field(
+        description="The damper velocity's histogram over the samples."
+    )
+    extremes: dict[str, SignalExtremesOut] = Field(
+        description="Each signal's extremes (between the samples for the linear car, over the "
+        "samples for the nonlinear one)."
+    )
+    sub_steps: int = Field(
+        description="RK4 steps per sample for the nonlinear car; 0 for the linear car, "
+        "integrated exactly."
+    )

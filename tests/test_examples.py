@@ -321,3 +321,37 @@ def test_the_typed_client_example_runs_the_four_tasks(api_url: str) -> None:
     assert message, out
     assert "spring_rate_n_per_m" in message.group(1) and "N/m" in message.group(1)
     assert "> 0" in message.group(1)
+
+
+def test_the_nonlinear_damper_example_prints_the_cores_numbers(
+    api_url: str, tmp_path: Path
+) -> None:
+    """07_nonlinear_damper.py: each case's peak body acceleration, airborne time and damper
+    energy as the core computes them for the same cars (itself checked against DOP853 and the
+    energy balance in tests/physics/test_nonlinear.py), and the plot written."""
+    from olley.physics.nonlinear import BumpStop, Nonlinear, TableDamper
+    from olley.physics.nonlinear.quarter_car import simulate_quarter_car
+    from olley.physics.quarter_car import QuarterCar
+    from olley.physics.roads import Pothole
+
+    out = tmp_path / "plot.png"
+    printed = _run("07_nonlinear_damper.py", "--api", api_url, "--out", str(out))
+    assert out.stat().st_size > 10_000
+    car = QuarterCar(400.0, 40.0, 25_000.0, 200_000.0, 1500.0)
+    table = TableDamper(
+        (-1.0, -0.3, -0.05, 0.0, 0.05, 0.3, 1.0),
+        (-1300.0, -800.0, -250.0, 0.0, 400.0, 1500.0, 2600.0),
+    )
+    corner = Nonlinear(motion_ratio=0.8, damper=table, bump_stop=BumpStop(0.03, 1.5e5, 5e7))
+    road = Pothole(0.08, 0.6, 3.0)
+    for label, block in (("linear damper", None), ("damper table", corner)):
+        run = simulate_quarter_car(car, road, 15.0, 1.5, nonlinear=block)
+        e = run.extremes["body_acceleration_m_s2"]
+        peak, airborne, energy = _numbers(
+            rf"{label}.*peak body acceleration {NUMBER} m/s², airborne {NUMBER} ms, .* damper "
+            rf"energy {NUMBER} J",
+            printed,
+        )
+        assert peak == pytest.approx(max(-e.minimum, e.maximum), abs=0.006)
+        assert airborne == pytest.approx(1e3 * run.airborne_time_s, abs=0.6)
+        assert energy == pytest.approx(run.damper_energy_j, abs=0.6)

@@ -176,7 +176,7 @@ def sub_steps(model: BatchModel, time_step_s: float) -> int:
     return max(1, math.ceil(time_step_s * rho / _RHO_STEP - 1e-9))
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, inline="always", error_model="numpy")
 def _table(v: float, tv: FloatArray, tf: FloatArray, count: int) -> float:
     if v <= tv[0]:
         return float(tf[0] + (tf[1] - tf[0]) / (tv[1] - tv[0]) * (v - tv[0]))
@@ -202,27 +202,29 @@ Params = tuple[
 """The model's arrays in the compiled loop's order (:meth:`BatchModel.params`)."""
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always", error_model="numpy")
 def _forces(
     i: int,
     q: FloatArray,
     qd: FloatArray,
     zr: FloatArray,
     zrd: FloatArray,
+    ri: int,
+    j: int,
     p: Params,
     acc: FloatArray,
     corner: FloatArray,
     tire: FloatArray,
 ) -> None:
-    """q̈ of design i into ``acc``; each corner's (v_d, F_d, F_bump, F_rebound, x) into
-    ``corner``; each tire's dynamic force into ``tire``."""
+    """q̈ of design i into ``acc``, the road being sample j of realisation ri; each corner's
+    (v_d, F_d, F_bump, F_rebound, x) into ``corner``; each tire's dynamic force into ``tire``."""
     inv_m, kk, cc, gg, mult, ratio, tv, tf, tn, bgap, bk, bk3, rgap, rk, tdof, kt, ct, w, lift = p
     n = q.shape[0]
-    for j in range(n):
+    for a in range(n):
         total = 0.0
         for k in range(n):
-            total -= kk[i, j, k] * q[k] + cc[i, j, k] * qd[k]
-        acc[j] = total
+            total -= kk[i, a, k] * q[k] + cc[i, a, k] * qd[k]
+        acc[a] = total
     for c in range(gg.shape[1]):
         x = 0.0
         xd = 0.0
@@ -252,13 +254,13 @@ def _forces(
         corner[c, 4] = x
     for t in range(tdof.shape[0]):
         u = tdof[t]
-        f = kt[i, t] * (zr[t] - q[u]) + ct[i, t] * (zrd[t] - qd[u])
+        f = kt[i, t] * (zr[ri, j, t] - q[u]) + ct[i, t] * (zrd[ri, j, t] - qd[u])
         if lift[i, t] and f < -w[i, t]:
             f = -w[i, t]
         acc[u] += f
         tire[t] = f
-    for j in range(n):
-        acc[j] *= inv_m[i, j]
+    for a in range(n):
+        acc[a] *= inv_m[i, a]
 
 
 SUMMARY_COLUMNS = 6
@@ -267,7 +269,7 @@ dynamic tire force², the samples airborne, in bump-stop and in rebound-stop con
 damper energy at the end."""
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def _record(
     i: int,
     k: int,
@@ -311,7 +313,7 @@ Outputs = tuple[FloatArray, FloatArray, FloatArray, FloatArray, FloatArray, Floa
 """The records (state, acceleration, corner, tire, energy), the body's acceleration, the sums."""
 
 
-@numba.njit(cache=True, parallel=True)
+@numba.njit(cache=True, parallel=True, error_model="numpy")
 def _run(
     x0: FloatArray,
     road_z: FloatArray,
@@ -343,13 +345,13 @@ def _run(
         k4q, k4v = np.zeros(n), np.zeros(n)
         ke = np.zeros((4, nc))
         qs, vs = np.zeros(n), np.zeros(n)
-        _forces(i, q, qd, road_z[ri, 0], road_zd[ri, 0], p, acc, corner, tire)
+        _forces(i, q, qd, road_z, road_zd, ri, 0, p, acc, corner, tire)
         _record(i, 0, True, q, qd, acc, corner, tire, e, out, w)
         for k in range(steps):
             for s in range(sub):
                 j = 2 * (k * sub + s)  # road samples every h/2
                 # stage 1
-                _forces(i, q, qd, road_z[ri, j], road_zd[ri, j], p, acc, corner, tire)
+                _forces(i, q, qd, road_z, road_zd, ri, j, p, acc, corner, tire)
                 for m in range(n):
                     k1q[m] = qd[m]
                     k1v[m] = acc[m]
@@ -358,7 +360,7 @@ def _run(
                 for c in range(nc):
                     ke[0, c] = corner[c, 0] * corner[c, 1]
                 # stage 2
-                _forces(i, qs, vs, road_z[ri, j + 1], road_zd[ri, j + 1], p, acc, corner, tire)
+                _forces(i, qs, vs, road_z, road_zd, ri, j + 1, p, acc, corner, tire)
                 for m in range(n):
                     k2q[m] = vs[m]
                     k2v[m] = acc[m]
@@ -367,7 +369,7 @@ def _run(
                 for c in range(nc):
                     ke[1, c] = corner[c, 0] * corner[c, 1]
                 # stage 3
-                _forces(i, qs, vs, road_z[ri, j + 1], road_zd[ri, j + 1], p, acc, corner, tire)
+                _forces(i, qs, vs, road_z, road_zd, ri, j + 1, p, acc, corner, tire)
                 for m in range(n):
                     k3q[m] = vs[m]
                     k3v[m] = acc[m]
@@ -376,7 +378,7 @@ def _run(
                 for c in range(nc):
                     ke[2, c] = corner[c, 0] * corner[c, 1]
                 # stage 4
-                _forces(i, qs, vs, road_z[ri, j + 2], road_zd[ri, j + 2], p, acc, corner, tire)
+                _forces(i, qs, vs, road_z, road_zd, ri, j + 2, p, acc, corner, tire)
                 for m in range(n):
                     k4q[m] = vs[m]
                     k4v[m] = acc[m]
@@ -388,7 +390,7 @@ def _run(
                 for c in range(nc):
                     e[c] += h / 6.0 * (ke[0, c] + 2.0 * ke[1, c] + 2.0 * ke[2, c] + ke[3, c])
             j = 2 * (k + 1) * sub
-            _forces(i, q, qd, road_z[ri, j], road_zd[ri, j], p, acc, corner, tire)
+            _forces(i, q, qd, road_z, road_zd, ri, j, p, acc, corner, tire)
             _record(i, k + 1, full or k + 1 == steps, q, qd, acc, corner, tire, e, out, w)
 
 

@@ -30,6 +30,9 @@ RUNOUT_KINDS: Final[tuple[RunoutKind, ...]] = get_args(RunoutKind)
 
 MAX_SIMULATION_SAMPLES: Final[int] = 20_000
 """Largest number of time samples of a simulation."""
+MAX_MONTE_CARLO_SAMPLES: Final[int] = 5_000_000
+"""Most realisations × samples of one Monte Carlo run (a few seconds of the engine per core)."""
+
 MAX_PROFILE_SAMPLES: Final[int] = 100_000
 """Largest number of samples of a road profile that is taken, synthesised or classified."""
 
@@ -185,6 +188,7 @@ DIMENSIONLESS_NAMES: Final[frozenset[str]] = frozenset(
         "p1", "p2",  # a road PSD's slopes
         "count", "index", "iterations", "harmonics", "order", "points", "rule", "seed",
         "progress", "loc", "pareto_front", "feasible_pareto_front", "sub_steps",  # counts
+        "realizations", "seeds",
     }
 )  # fmt: skip
 """Numeric fields without a unit: slopes, counts, indices, a job's progress in [0, 1]."""
@@ -193,6 +197,7 @@ UNIT_BY_CONTEXT: Final[frozenset[str]] = frozenset(
     {
         "minimum", "maximum", "min", "max",  # a signal's or a figure's, named by its key
         "value", "values",  # a peak's (its curve's unit), a study's (its parameter's)
+        "mean", "ci95_low", "ci95_high", "per_realization",  # a Monte Carlo figure's
         "design", "designs", "figures",  # keyed by unit-bearing field names
         *FULL_CAR_CORNERS,  # a corner figure, in the unit of the field that holds it
     }

@@ -1,6 +1,7 @@
-"""``POST /api/v1/quarter-car/simulate``: the linear car against the closed-form steady state of
-a sine road, the nonlinear car as the core computes it, a damper preset as its table, the CSV,
-and a 422 naming the field for every bad corner."""
+"""``POST /api/v1/quarter-car/simulate`` and ``/monte-carlo``: the linear car against the
+closed-form steady state of a sine road, the nonlinear car and the Monte Carlo as the core
+computes them, a damper preset as its table, the CSV, and a 422 naming the field for every bad
+corner or run."""
 
 from __future__ import annotations
 
@@ -147,3 +148,49 @@ def test_a_bad_corner_gets_a_422_naming_the_field(
     response = client.post(PATH, json=body)
     assert response.status_code == 422, response.text
     assert response.json()["message"].startswith(where), response.json()["message"]
+
+
+MONTE_CARLO = "/api/v1/quarter-car/monte-carlo"
+
+
+def test_monte_carlo_is_the_cores_and_the_same_seed_the_same_answer(client: TestClient) -> None:
+    from olley.physics.nonlinear.monte_carlo import quarter_car_monte_carlo
+    from olley.physics.road_psd import iso8608_psd
+
+    body = {"vehicle": {**CAR, "nonlinear": CORNER}, "road": {"kind": "iso8608", "road_class": "E"},
+            "speed_m_s": 20.0, "realizations": 3, "length_m": 200.0, "seed": 5}  # fmt: skip
+    first, again = post_ok(client, MONTE_CARLO, body), post_ok(client, MONTE_CARLO, body)
+    assert first == again and first["method"] == "Monte Carlo: 3 realisations"
+    corner = Nonlinear(
+        motion_ratio=1.3,
+        damper=TableDamper((-1.0, -0.1, 0.0, 0.1, 1.0), (-900.0, -250.0, 0.0, 500.0, 1800.0)),
+        bump_stop=BumpStop(0.03, 2e5, 5e7),
+        rebound_stop=ReboundStop(0.04, 1e5),
+    )
+    core = quarter_car_monte_carlo(
+        QuarterCar(**CAR), iso8608_psd("E"), 20.0, (0.01, 10.0), 3, 200.0, 0.001, 5, corner
+    )
+    for name, estimate in core.metrics.items():
+        assert first["metrics"][name] == {
+            "mean": estimate.mean, "ci95_low": estimate.ci95_low, "ci95_high": estimate.ci95_high
+        }  # fmt: skip
+    assert first["seeds"] == list(core.seeds)
+
+
+@pytest.mark.parametrize(
+    ("change", "where"),
+    [
+        ({"realizations": 0}, "body.realizations"),
+        ({"realizations": 1000, "length_m": 1e5}, "body"),
+        ({"n_max_cycles_per_m": 0.001}, "body"),
+        ({"time_step_s": 0.1}, "body.time_step_s"),
+    ],
+)
+def test_a_bad_monte_carlo_gets_a_422(
+    client: TestClient, change: dict[str, Any], where: str
+) -> None:
+    body = {"vehicle": CAR, "road": {"kind": "iso8608", "road_class": "C"}, "speed_m_s": 20.0,
+            **change}  # fmt: skip
+    response = client.post(MONTE_CARLO, json=body)
+    assert response.status_code == 422, response.text
+    assert response.json()["message"].startswith(where)

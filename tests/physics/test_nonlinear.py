@@ -257,3 +257,70 @@ def test_random_valid_corners_stay_finite(
     for values in run.signals.values():
         assert np.all(np.isfinite(values))
     assert math.isclose(float(run.histogram_time_fraction.sum()), 1.0)
+
+
+# --- Monte Carlo ---------------------------------------------------------------------------
+
+
+@pytest.mark.slow  # 6 × 20 realisations of 1000 m
+@pytest.mark.parametrize("road_class", ["B", "C", "D"])
+@pytest.mark.parametrize("speed", [10.0, 25.0])
+def test_the_linear_cars_confidence_interval_holds_the_closed_form(
+    road_class: str, speed: float
+) -> None:
+    # The closed form: quarter_car_random_response's exact band integrals of |H|² S (checked
+    # against quad and a Lyapunov equation in test_random_response.py); 20 roads of 1000 m.
+    from olley.physics.nonlinear.monte_carlo import quarter_car_monte_carlo
+    from olley.physics.random_response import quarter_car_random_response
+    from olley.physics.road_psd import iso8608_psd
+
+    car = QuarterCar(**{**CAR.__dict__, "damping_n_s_per_m": 1500.0})
+    road = iso8608_psd(road_class)
+    mc = quarter_car_monte_carlo(car, road, speed, (0.01, 10.0))
+    exact = quarter_car_random_response(car, road, speed, band_cycles_per_m=(0.01, 10.0))
+    for name in (
+        "body_acceleration_rms_m_s2",
+        "weighted_body_acceleration_rms_m_s2",
+        "suspension_travel_rms_m",
+        "dynamic_tire_load_rms_n",
+    ):
+        estimate = mc.metrics[name]
+        assert estimate.ci95_low <= getattr(exact, name) <= estimate.ci95_high, name
+        assert estimate.ci95_high - estimate.ci95_low < 0.05 * estimate.mean, name
+
+
+def test_the_same_seed_gives_the_same_roads_and_answer() -> None:
+    from olley.physics.nonlinear.monte_carlo import quarter_car_monte_carlo, road_seeds
+    from olley.physics.road_psd import iso8608_psd
+
+    car = QuarterCar(**{**CAR.__dict__, "damping_n_s_per_m": 1500.0})
+    run = (car, iso8608_psd("C"), 20.0, (0.01, 10.0))
+    a = quarter_car_monte_carlo(*run, realizations=3, length_m=200.0, seed=7)
+    b = quarter_car_monte_carlo(*run, realizations=3, length_m=200.0, seed=7)
+    c = quarter_car_monte_carlo(*run, realizations=2, length_m=200.0, seed=7)
+    assert a.metrics == b.metrics
+    np.testing.assert_array_equal(
+        a.per_realization["dynamic_tire_load_rms_n"][:2],
+        c.per_realization["dynamic_tire_load_rms_n"],
+    )
+    assert road_seeds(7, 2) == road_seeds(7, 3)[:2] and len(set(road_seeds(7, 50))) == 50
+
+
+@pytest.mark.slow  # 8 roads of 300 m
+def test_a_rough_road_flies_the_wheel_and_hits_the_stop() -> None:
+    # Class F at 25 m/s with a 1 cm bump-stop gap: some time airborne and on the stop, and the
+    # lift-off lowers the dynamic load's r.m.s. below the glued linear tire's (whose "airborne"
+    # share is the time its load would be negative, the lift-off it only flags).
+    from olley.physics.nonlinear.monte_carlo import quarter_car_monte_carlo
+    from olley.physics.road_psd import iso8608_psd
+
+    car = QuarterCar(**{**CAR.__dict__, "damping_n_s_per_m": 1500.0})
+    run = (car, iso8608_psd("F"), 25.0, (0.01, 10.0))
+    corner = Nonlinear(bump_stop=BumpStop(0.01, 1e5))
+    rough = quarter_car_monte_carlo(*run, realizations=4, length_m=300.0, nonlinear=corner)
+    linear = quarter_car_monte_carlo(*run, realizations=4, length_m=300.0)
+    assert rough.metrics["airborne_fraction"].mean > 0.01
+    assert rough.metrics["bump_stop_fraction"].mean > 0.01
+    assert linear.metrics["bump_stop_fraction"].mean == 0.0
+    tire = "dynamic_tire_load_rms_n"
+    assert rough.metrics[tire].mean < linear.metrics[tire].mean

@@ -12,6 +12,9 @@ from olley_shared.schemas.car_input import CarRequest
 from olley_shared.schemas.common import ApiModel, quantity
 from olley_shared.schemas.half_car import SignalExtremesOut, SimulationRun
 from olley_shared.schemas.quarter_car import QuarterCarVehicle
+from olley_shared.schemas.random_response import SpatialBand
+from olley_shared.schemas.road import PsdModel
+from olley_shared.vocabulary import MAX_MONTE_CARLO_SAMPLES
 
 
 class TableDamperIn(ApiModel):
@@ -227,3 +230,100 @@ class QuarterCarSimulationResponse(ApiModel):
         description="RK4 steps per sample for the nonlinear car; 0 for the linear car, "
         "integrated exactly."
     )
+
+
+class QuarterCarMonteCarloRequest(CarRequest, SpatialBand):
+    """Body of ``POST /api/v1/quarter-car/monte-carlo``: the quarter car over realizations of a
+    road PSD."""
+
+    PRESET_MODEL = "quarter_car"
+
+    model_config = ConfigDict(
+        json_schema_extra={
+            "examples": [
+                {
+                    "preset": "sedan",
+                    "road": {"kind": "iso8608", "road_class": "C"},
+                    "speed_m_s": 20.0,
+                    "realizations": 8,
+                    "length_m": 400.0,
+                }
+            ]
+        }
+    )
+
+    vehicle: QuarterCarNonlinearVehicle = Field(description="The quarter car.")
+    road: PsdModel = Field(description='The road\'s PSD model, chosen by "kind".')
+    speed_m_s: float = quantity("Forward speed V", "m/s", gt=0.0, le=100.0)
+    realizations: int = Field(
+        default=20,
+        ge=1,
+        le=1000,
+        strict=True,
+        description="Roads synthesised from the PSD, each with its own seed [-]; 1 to 1000. "
+        f"realizations × length_m / (speed_m_s · time_step_s) ≤ {MAX_MONTE_CARLO_SAMPLES}.",
+        json_schema_extra={"unit": "-"},
+    )
+    length_m: float = quantity("Length of each road", "m", default=1000.0, gt=0.0, le=1e5)
+    time_step_s: float = quantity("Time step", "s", default=0.001, ge=1e-4, le=0.01)
+    seed: int = Field(
+        default=0,
+        ge=0,
+        le=2**63 - 1,
+        strict=True,
+        description="Seed of the roads [-]: the same seed gives the same roads and answer.",
+        json_schema_extra={"unit": "-"},
+    )
+
+    @model_validator(mode="after")
+    def _work(self) -> Self:
+        samples = self.length_m / (self.speed_m_s * self.time_step_s)
+        if samples < 10:
+            raise ValueError(
+                f"length_m / speed_m_s = {self.length_m / self.speed_m_s:g} s holds fewer than 10 "
+                f"time steps of {self.time_step_s:g} s; lengthen the road"
+            )
+        if self.realizations * (samples + 1) > MAX_MONTE_CARLO_SAMPLES:
+            raise ValueError(
+                f"realizations × samples = {self.realizations} × {samples + 1:.0f} exceeds the "
+                f"limit of {MAX_MONTE_CARLO_SAMPLES}; use fewer realizations, a shorter road or "
+                "a longer time_step_s"
+            )
+        return self
+
+
+class EstimateOut(ApiModel):
+    """A figure's mean over the realizations and its 95 % confidence interval (Student's t)."""
+
+    mean: float = Field(description="Mean over the realizations [the figure's unit].")
+    ci95_low: float = Field(description="Lower end of the 95 % confidence interval.")
+    ci95_high: float = Field(description="Upper end of the 95 % confidence interval.")
+
+
+class MonteCarloMetrics(ApiModel):
+    """The figures, each as its mean and 95 % confidence interval over the realizations."""
+
+    body_acceleration_rms_m_s2: EstimateOut = Field(description="R.m.s. body acceleration.")
+    weighted_body_acceleration_rms_m_s2: EstimateOut = Field(
+        description="ISO 2631-1 Wk-weighted r.m.s. body acceleration a_w."
+    )
+    suspension_travel_rms_m: EstimateOut = Field(description="R.m.s. suspension travel.")
+    dynamic_tire_load_rms_n: EstimateOut = Field(description="R.m.s. dynamic tire load.")
+    airborne_fraction: EstimateOut = Field(description="Share of the time the wheel flies [-].")
+    bump_stop_fraction: EstimateOut = Field(description="Share of the time on the bump stop [-].")
+
+
+class QuarterCarMonteCarloResponse(ApiModel):
+    """Answer of ``POST /api/v1/quarter-car/monte-carlo``."""
+
+    method: str = Field(description='"Monte Carlo: N realisations".')
+    realizations: int = Field(description="N, the roads driven.")
+    metrics: MonteCarloMetrics = Field(
+        description="Each figure's mean and 95 % confidence interval; time averages after a "
+        "run-in of 2 s (a tenth of the run if shorter)."
+    )
+    per_realization: dict[str, list[float]] = Field(
+        description="Each figure of every realization, by the metrics' names."
+    )
+    seeds: list[int] = Field(description="Each realization's road seed (from the request's seed).")
+    sub_steps: int = Field(description="RK4 steps per time step.")

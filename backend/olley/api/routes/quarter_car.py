@@ -9,6 +9,8 @@ from typing import Annotated
 
 from fastapi import APIRouter, Body, Response
 from olley_shared.schemas.nonlinear import (
+    QuarterCarMonteCarloRequest,
+    QuarterCarMonteCarloResponse,
     QuarterCarSimulationRequest,
     QuarterCarSimulationResponse,
 )
@@ -288,3 +290,19 @@ def simulate(
     by fourth-order Runge–Kutta at the time step, cut finer where a stop or the damper is stiff
     (``sub_steps``). CSV (``Accept: text/csv``) holds the per-sample columns."""
     return curve_response(quarter_car.simulate(body, settings.max_simulation_samples), media)
+
+
+@router.post(
+    "/monte-carlo",
+    response_model=QuarterCarMonteCarloResponse,
+    responses=ERROR_RESPONSES,
+    summary="Monte Carlo over realizations of a road PSD: the nonlinear car's random figures",
+)
+def monte_carlo(body: QuarterCarMonteCarloRequest) -> Response:
+    """The quarter car, linear or with its nonlinear corner, driven over ``realizations`` roads
+    synthesised from the PSD in the band [n_min, n_max] (random phases, each road its own seed
+    drawn from ``seed``: the same seed, the same answer). Each road gives time averages after a
+    2 s run-in; ``metrics`` holds each figure's mean and 95 % confidence interval (Student's t).
+    For a linear car the interval holds ``/quarter-car/random-response``'s closed form. The
+    realizations run as one batch of the compiled engine."""
+    return json_response(quarter_car.monte_carlo(body))

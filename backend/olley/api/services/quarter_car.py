@@ -12,6 +12,10 @@ from olley_shared.schemas.comfort import ComfortWords
 from olley_shared.schemas.half_car import SignalExtremesOut
 from olley_shared.schemas.nonlinear import (
     DamperVelocityHistogram,
+    EstimateOut,
+    MonteCarloMetrics,
+    QuarterCarMonteCarloRequest,
+    QuarterCarMonteCarloResponse,
     QuarterCarSimulationRequest,
     QuarterCarSimulationResponse,
 )
@@ -31,6 +35,7 @@ from olley.api.services.convert import FloatArray, finite, finite_list
 from olley.api.services.errors import InputError
 from olley.api.services.half_car import check_samples
 from olley.physics import random_response as core_random
+from olley.physics.nonlinear.monte_carlo import quarter_car_monte_carlo
 from olley.physics.nonlinear.quarter_car import (
     QuarterCarRun,
     compile_engine,
@@ -194,3 +199,38 @@ def compile_in_background() -> None:
         thread = threading.Thread(target=compile_engine, name="olley-compile", daemon=True)
         _COMPILING.append(thread)
         thread.start()
+
+
+def monte_carlo(body: QuarterCarMonteCarloRequest) -> QuarterCarMonteCarloResponse:
+    """``POST /quarter-car/monte-carlo``: the car over ``realizations`` roads of the PSD."""
+    block = body.vehicle.nonlinear
+    corner = None if block is None else convert.nonlinear(block, ("body", "vehicle", "nonlinear"))
+    result = quarter_car_monte_carlo(
+        convert.quarter_car(body.vehicle),
+        convert.psd_model(body.road),
+        body.speed_m_s,
+        (body.n_min_cycles_per_m, body.n_max_cycles_per_m),
+        body.realizations,
+        body.length_m,
+        body.time_step_s,
+        body.seed,
+        corner,
+    )
+    metrics = {
+        name: EstimateOut.model_construct(
+            mean=finite(e.mean, name),
+            ci95_low=finite(e.ci95_low, name),
+            ci95_high=finite(e.ci95_high, name),
+        )
+        for name, e in result.metrics.items()
+    }
+    return QuarterCarMonteCarloResponse.model_construct(
+        method=f"Monte Carlo: {body.realizations} realisations",
+        realizations=body.realizations,
+        metrics=MonteCarloMetrics.model_construct(None, **metrics),
+        per_realization={
+            name: finite_list(values, name) for name, values in result.per_realization.items()
+        },
+        seeds=list(result.seeds),
+        sub_steps=result.sub_steps,
+    )

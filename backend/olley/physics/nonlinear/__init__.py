@@ -6,6 +6,7 @@ Modules
 elements     the corner's parts: table and digressive dampers, bump and rebound stops, the block
 engine       the batched fixed-step RK4 loop, compiled, for any car of masses, springs and corners
 quarter_car  the quarter car on it (and, without a block, on the exact linear engine)
+monte_carlo  the quarter car over many road realisations of a PSD: means and confidence intervals
 """
 
 from olley.physics.nonlinear.elements import (

@@ -136,7 +136,7 @@ class BatchRun:
     body_acceleration_m_s2 : ndarray, shape (N, steps + 1)
         q̈ of the first coordinate (the body's bounce), always recorded.
     summary : ndarray, shape (N, c, :data:`SUMMARY_COLUMNS`)
-        The running sums over every sample (corner c with its tire, tire c).
+        The running sums over the samples from ``skip`` on (corner c with its tire, tire c).
     sub_steps : int
         RK4 steps per output step.
     """
@@ -282,9 +282,10 @@ def _record(
     e: FloatArray,
     out: Outputs,
     w: FloatArray,
+    skip: int,
 ) -> None:
     """Sample k of design i: the records (with ``full``), the first coordinate's acceleration,
-    and the running sums of :data:`SUMMARY_COLUMNS`."""
+    and, from sample ``skip`` on, the running sums of :data:`SUMMARY_COLUMNS`."""
     out_state, out_acc, out_corner, out_tire, out_energy, out_body, out_summary = out
     n = q.shape[0]
     if full:  # without ``full`` the records have one sample: the first, then the last
@@ -296,6 +297,8 @@ def _record(
         out_tire[i, r] = tire
         out_energy[i, r] = e
     out_body[i, k] = acc[0]
+    if k < skip:
+        return
     for c in range(corner.shape[0]):
         out_summary[i, c, 0] += corner[c, 4] * corner[c, 4]
         if corner[c, 2] > 0.0:
@@ -325,6 +328,7 @@ def _run(
     p: Params,
     full: bool,
     out: Outputs,
+    skip: int,
 ) -> None:
     designs = x0.shape[0]
     n = p[0].shape[1]
@@ -346,7 +350,7 @@ def _run(
         ke = np.zeros((4, nc))
         qs, vs = np.zeros(n), np.zeros(n)
         _forces(i, q, qd, road_z, road_zd, ri, 0, p, acc, corner, tire)
-        _record(i, 0, True, q, qd, acc, corner, tire, e, out, w)
+        _record(i, 0, True, q, qd, acc, corner, tire, e, out, w, skip)
         for k in range(steps):
             for s in range(sub):
                 j = 2 * (k * sub + s)  # road samples every h/2
@@ -391,7 +395,7 @@ def _run(
                     e[c] += h / 6.0 * (ke[0, c] + 2.0 * ke[1, c] + 2.0 * ke[2, c] + ke[3, c])
             j = 2 * (k + 1) * sub
             _forces(i, q, qd, road_z, road_zd, ri, j, p, acc, corner, tire)
-            _record(i, k + 1, full or k + 1 == steps, q, qd, acc, corner, tire, e, out, w)
+            _record(i, k + 1, full or k + 1 == steps, q, qd, acc, corner, tire, e, out, w, skip)
 
 
 def run_batch(
@@ -404,6 +408,7 @@ def run_batch(
     steps: int,
     sub: int,
     full: bool = True,
+    skip: int = 0,
 ) -> BatchRun:
     """Integrate N designs over ``steps`` output steps of ``time_step_s``.
 
@@ -423,6 +428,8 @@ def run_batch(
     full : bool
         Record every signal at every sample (default); else only the body's acceleration and
         the summaries (a batch of thousands of designs).
+    skip : int
+        The summaries start at this sample (a run-in left out; default 0).
 
     Returns
     -------
@@ -452,5 +459,6 @@ def run_batch(
         model.params(),
         full,
         (state, acc, corner, tire, energy, body, summary),
+        skip,
     )
     return BatchRun(state, acc, corner, tire, energy, body, summary, sub)

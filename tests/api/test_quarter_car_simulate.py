@@ -194,3 +194,25 @@ def test_a_bad_monte_carlo_gets_a_422(
     response = client.post(MONTE_CARLO, json=body)
     assert response.status_code == 422, response.text
     assert response.json()["message"].startswith(where)
+
+
+def test_a_corner_too_stiff_for_its_masses_is_refused_not_run(client: TestClient) -> None:
+    # 1 g masses on 1 GN/m stops need some 27 000 RK4 steps per millisecond: a 422 at once,
+    # not minutes of stepping nor gigabytes of road.
+    body = {
+        "vehicle": {"sprung_mass_kg": 1e-3, "unsprung_mass_kg": 1e-3, "spring_rate_n_per_m": 1e10,
+                    "tire_rate_n_per_m": 1e10, "nonlinear": {"motion_ratio": 3.0, "bump_stop": {
+                        "gap_m": 0.0, "rate_n_per_m": 1e9, "cubic_rate_n_per_m3": 1e13}}},
+        "road": {"kind": "bump", "height_m": 0.05, "length_m": 0.5},
+        "speed_m_s": 10.0,
+        "duration_s": 19.0,
+    }  # fmt: skip
+    response = client.post(PATH, json=body)
+    assert response.status_code == 422
+    assert "too stiff" in response.json()["message"]
+    body["realizations"], body["length_m"] = 2, 100.0
+    for key in ("duration_s",):
+        body.pop(key)
+    body["road"] = {"kind": "iso8608", "road_class": "C"}
+    response = client.post(MONTE_CARLO, json=body)
+    assert response.status_code == 422 and "too stiff" in response.json()["message"]

@@ -35,6 +35,11 @@ FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.int64]
 
 _RHO_STEP = 1.0  # h·ρ per sub-step
+MAX_RK4_STEPS = 20_000_000
+"""Most RK4 steps of one call, designs × samples × sub-steps (some 5 s here): a stiffer or
+longer run is refused rather than left to run for minutes."""
+MAX_DESIGN_STEPS = 4_000_000
+"""Most RK4 steps of one design (its road is held at every half step: 64 MB)."""
 
 
 @dataclass(frozen=True)
@@ -151,8 +156,10 @@ class BatchRun:
     sub_steps: int
 
 
-def sub_steps(model: BatchModel, time_step_s: float) -> int:
-    """RK4 steps per output step: h·ρ ≤ 1 for the stiffest design (see the module's notes)."""
+def sub_steps(model: BatchModel, time_step_s: float, steps: int = 1) -> int:
+    """RK4 steps per output step: h·ρ ≤ 1 for the stiffest design (see the module's notes);
+    ValueError when ``steps`` output steps of every design would take more than
+    :data:`MAX_DESIGN_STEPS` or :data:`MAX_RK4_STEPS` RK4 steps."""
     inv_m = model.inverse_mass
     damping = np.abs(model.damping).sum(axis=2) * inv_m
     stiffness = np.abs(model.stiffness).sum(axis=2) * inv_m
@@ -173,7 +180,19 @@ def sub_steps(model: BatchModel, time_step_s: float) -> int:
     rho = float(np.max(damping + np.sqrt(stiffness)))
     if not math.isfinite(rho):
         raise ValueError("the model's rates overflow a float; use less extreme values")
-    return max(1, math.ceil(time_step_s * rho / _RHO_STEP - 1e-9))
+    sub = max(1, math.ceil(time_step_s * rho / _RHO_STEP - 1e-9))
+    if steps * sub > MAX_DESIGN_STEPS or model.designs * steps * sub > MAX_RK4_STEPS:
+        raise ValueError(_too_stiff(sub, time_step_s))
+    return sub
+
+
+def _too_stiff(sub: int, time_step_s: float) -> str:
+    return (
+        f"the car is too stiff for its masses at this step: {sub} RK4 steps per time step of "
+        f"{time_step_s:g} s (a stop's or the tire's rate, or a damper's slope, against a small "
+        f"mass), more than {MAX_DESIGN_STEPS} in a run; use softer stops, heavier masses or "
+        "fewer samples"
+    )
 
 
 @numba.njit(cache=True, inline="always", error_model="numpy")
@@ -440,6 +459,8 @@ def run_batch(
     nt = model.tire_coordinate.shape[0]
     if nt != nc:
         raise ValueError(f"one tire per corner: {nc} corners, {nt} tires")
+    if steps * sub > MAX_DESIGN_STEPS or model.designs * steps * sub > MAX_RK4_STEPS:
+        raise ValueError(_too_stiff(sub, time_step_s))
     designs, samples = model.designs, steps + 1 if full else 1
     state = np.zeros((designs, samples, 2 * n))
     acc = np.zeros((designs, samples, n))

@@ -33,6 +33,7 @@ FloatArray = NDArray[np.float64]
 RUN_IN_S = 2.0
 """The run-in left out of every average [s] (at most a tenth of the run)."""
 _CHUNK = 16  # realisations per engine call: the roads of a chunk in memory at once
+_CHUNK_STEPS = 4_000_000  # and RK4 steps per call at most (its roads: 128 MB)
 METRICS: tuple[str, ...] = (
     "body_acceleration_rms_m_s2",
     "weighted_body_acceleration_rms_m_s2",
@@ -150,11 +151,12 @@ def quarter_car_monte_carlo(
     skip = min(round(RUN_IN_S / time_step_s), steps // 10)
     seeds = road_seeds(seed, realizations)
     values: dict[str, list[float]] = {name: [] for name in METRICS}
-    sub = 1
-    for start in range(0, realizations, _CHUNK):
-        chunk = seeds[start : start + _CHUNK]
-        sub = _drive(car, block, road, speed_m_s, (n_min, n_max), chunk, length_m, step_m,
-                     time_step_s, steps, skip, values)  # fmt: skip
+    sub = sub_steps(batch_model([car] * realizations, [block] * realizations), time_step_s, steps)
+    chunk_size = max(1, min(_CHUNK, _CHUNK_STEPS // (steps * sub)))
+    for start in range(0, realizations, chunk_size):
+        chunk = seeds[start : start + chunk_size]
+        _drive(car, block, road, speed_m_s, (n_min, n_max), chunk, length_m, step_m,
+               time_step_s, steps, sub, skip, values)  # fmt: skip
     per = {name: np.asarray(v, dtype=np.float64) for name, v in values.items()}
     for name, v in per.items():
         if not np.all(np.isfinite(v)):
@@ -173,13 +175,13 @@ def _drive(
     step_m: float,
     time_step_s: float,
     steps: int,
+    sub: int,
     skip: int,
     values: dict[str, list[float]],
-) -> int:
-    """One batch of realisations: synthesise their roads, drive them, append their figures to
-    ``values``; the RK4 steps per sample."""
+) -> None:
+    """One batch of realisations: synthesise their roads, drive them (``sub`` RK4 steps per
+    sample), append their figures to ``values``."""
     model = batch_model([car] * len(seeds), [block] * len(seeds))
-    sub = sub_steps(model, time_step_s)
     fine = np.arange(2 * steps * sub + 1, dtype=np.float64) * (time_step_s / (2 * sub))
     x = speed_m_s * fine
     z = np.empty((len(seeds), fine.size, 1))
@@ -210,4 +212,3 @@ def _drive(
         values["dynamic_tire_load_rms_n"].append(math.sqrt(summary[1] / counted))
         values["airborne_fraction"].append(summary[2] / counted)
         values["bump_stop_fraction"].append(summary[3] / counted)
-    return sub

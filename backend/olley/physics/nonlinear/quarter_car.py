@@ -273,8 +273,8 @@ def _nonlinear(
 ) -> tuple[dict[str, FloatArray], dict[str, Extremes], float, int]:
     """The nonlinear quarter car by the batched RK4 engine (one design)."""
     model = batch_model([car], [block])
-    sub = sub_steps(model, time_step_s)
     steps = samples - 1
+    sub = sub_steps(model, time_step_s, steps)
     fine = np.arange(2 * steps * sub + 1, dtype=np.float64) * (time_step_s / (2 * sub))
     elevation, velocity = _road_inputs(road, start_m, speed_m_s, fine)
     x0 = np.array([[elevation[0], elevation[0], 0.0, 0.0]])

@@ -23,14 +23,13 @@ from numpy.typing import NDArray
 from olley_shared.vocabulary import MAX_SIMULATION_SAMPLES
 
 from olley.physics._checks import finite, positive
+from olley.physics.nonlinear.corners import corner_readouts, drive
 from olley.physics.nonlinear.elements import (
-    BumpStop,
     Nonlinear,
-    ReboundStop,
     TableDamper,
-    stop_rate_bound_n_per_m,
 )
-from olley.physics.nonlinear.engine import BatchModel, run_batch, sub_steps
+from olley.physics.nonlinear.engine import BatchModel
+from olley.physics.nonlinear.model import quarter_car_spec, stack
 from olley.physics.quarter_car import QuarterCar, quarter_car_state_space, static_tire_load_n
 from olley.physics.roads import (
     ImpulsiveStepError,
@@ -38,7 +37,6 @@ from olley.physics.roads import (
     Sine,
     Step,
     road_elevation_m,
-    road_slope,
 )
 from olley.physics.simulation.engine import simulate
 from olley.physics.simulation.stepping import LinearModel
@@ -57,8 +55,6 @@ SIGNALS: tuple[str, ...] = (
     "tire_force_n",
 )
 """The simulated signals, in the order of :attr:`QuarterCarRun.signals`."""
-HISTOGRAM_BINS = 20
-"""Bins of the damper-velocity histogram, symmetric about 0 (10 in compression, 10 in rebound)."""
 
 
 @dataclass(frozen=True)
@@ -94,8 +90,8 @@ class QuarterCarRun:
     damper_energy_j : float
         ∫ F v_d dt at the damper [J].
     histogram_edges_m_s, histogram_time_fraction : ndarray
-        The damper velocity's histogram: :data:`HISTOGRAM_BINS` bins, the fraction of the
-        samples in each (they sum to 1).
+        The damper velocity's histogram (:func:`~olley.physics.nonlinear.corners.corner_readouts`):
+        the fraction of the samples in each bin (they sum to 1).
     extremes : dict of str to Extremes
         Each signal's extremes over the samples.
     sub_steps : int
@@ -119,73 +115,10 @@ class QuarterCarRun:
     sub_steps: int
 
 
-def _road_inputs(
-    road: Road, start_m: float, speed_m_s: float, times_s: FloatArray
-) -> tuple[FloatArray, FloatArray]:
-    """The road under the wheel at ``times_s`` and its vertical velocity V dz/dx."""
-    x = start_m + speed_m_s * times_s
-    return road_elevation_m(road, x), speed_m_s * road_slope(road, x)
-
-
 def batch_model(cars: Sequence[QuarterCar], blocks: Sequence[Nonlinear]) -> BatchModel:
     """N quarter cars with their nonlinear corners as the engine's arrays (coordinates
     (z_s, z_u), one corner x = z_s − z_u, one tire on z_u)."""
-    designs = len(cars)
-    tables = [b.damper.table() if b.damper is not None else ((), ()) for b in blocks]
-    points = max(2, max(len(v) for v, _ in tables))
-    table_v = np.zeros((designs, 1, points))
-    table_f = np.zeros((designs, 1, points))
-    table_n = np.zeros((designs, 1), np.int64)
-    for i, (v, f) in enumerate(tables):
-        if v:
-            table_v[i, 0, : len(v)], table_v[i, 0, len(v) :] = v, v[-1]
-            table_f[i, 0, : len(f)], table_f[i, 0, len(f) :] = f, f[-1]
-            table_n[i, 0] = len(v)
-    k = np.array([c.spring_rate_n_per_m for c in cars])
-    c_lin = np.array(
-        [
-            0.0 if b.damper is not None else c.damping_n_s_per_m
-            for c, b in zip(cars, blocks, strict=True)
-        ]
-    )
-    unit = np.array([[1.0, -1.0], [-1.0, 1.0]])
-
-    def stop(
-        values: Sequence[BumpStop | ReboundStop | None], name: str, empty: float
-    ) -> FloatArray:
-        return np.array([[empty if s is None else getattr(s, name)] for s in values])
-
-    bumps = [b.bump_stop for b in blocks]
-    rebounds = [b.rebound_stop for b in blocks]
-    return BatchModel(
-        inverse_mass=np.array([[1.0 / c.sprung_mass_kg, 1.0 / c.unsprung_mass_kg] for c in cars]),
-        stiffness=k[:, None, None] * unit,
-        damping=c_lin[:, None, None] * unit,
-        extension=np.tile(np.array([[[1.0, -1.0]]]), (designs, 1, 1)),
-        multiplicity=np.ones((designs, 1)),
-        motion_ratio=np.array([[b.motion_ratio] for b in blocks]),
-        table_velocity_m_s=table_v,
-        table_force_n=table_f,
-        table_points=table_n,
-        bump_gap_m=stop(bumps, "gap_m", math.inf),
-        bump_rate_n_per_m=stop(bumps, "rate_n_per_m", 0.0),
-        bump_cubic_n_per_m3=np.array(
-            [[0.0 if s is None else s.cubic_rate_n_per_m3] for s in bumps]
-        ),
-        rebound_gap_m=stop(rebounds, "gap_m", math.inf),
-        rebound_rate_n_per_m=stop(rebounds, "rate_n_per_m", 0.0),
-        tire_coordinate=np.array([1], np.int64),
-        tire_rate_n_per_m=np.array([[c.tire_rate_n_per_m] for c in cars]),
-        tire_damping_n_s_per_m=np.array([[c.tire_damping_n_s_per_m] for c in cars]),
-        static_load_n=np.array([[static_tire_load_n(c)] for c in cars]),
-        lift_off=np.array([[b.tire_lift_off] for b in blocks]),
-        stop_rate_bound_n_per_m=np.array(
-            [
-                [max(stop_rate_bound_n_per_m(b.bump_stop), stop_rate_bound_n_per_m(b.rebound_stop))]
-                for b in blocks
-            ]
-        ),
-    )
+    return stack([quarter_car_spec(c, b) for c, b in zip(cars, blocks, strict=True)])
 
 
 def _samples(duration_s: float, time_step_s: float) -> int:
@@ -272,17 +205,10 @@ def _nonlinear(
     start_m: float,
 ) -> tuple[dict[str, FloatArray], dict[str, Extremes], float, int]:
     """The nonlinear quarter car by the batched RK4 engine (one design)."""
-    model = batch_model([car], [block])
-    steps = samples - 1
-    sub = sub_steps(model, time_step_s, steps)
-    fine = np.arange(2 * steps * sub + 1, dtype=np.float64) * (time_step_s / (2 * sub))
-    elevation, velocity = _road_inputs(road, start_m, speed_m_s, fine)
-    x0 = np.array([[elevation[0], elevation[0], 0.0, 0.0]])
-    velocity[0] = 0.0  # at rest on the road, held at its height before the start
-    run = run_batch(
-        model, x0, elevation[None, :, None], velocity[None, :, None],
-        np.zeros(1, np.int64), time_step_s, steps, sub,
-    )  # fmt: skip
+    z0 = float(road_elevation_m(road, np.array([start_m]))[0])
+    spec = quarter_car_spec(car, block)
+    run = drive(spec, [road], [0.0], speed_m_s, samples, time_step_s, start_m, np.array([z0, z0]))
+    sub = run.sub_steps
     corner = run.corner[0, :, 0]
     signals = {
         "body_m": run.state[0, :, 0],
@@ -379,29 +305,29 @@ def _readouts(
     sub: int,
 ) -> QuarterCarRun:
     """The run with what a tuner reads: contact, airborne and stop times, the histogram."""
-    h = float(time_s[1] - time_s[0])
-    in_contact = static_n + signals["tire_force_n"] > 0.0
-    airborne = ~in_contact
-    velocity = signals["damper_velocity_m_s"]
-    reach = max(0.01, math.ceil(float(np.max(np.abs(velocity))) / 0.01) * 0.01)
-    edges = np.linspace(-reach, reach, HISTOGRAM_BINS + 1)
-    counts, _ = np.histogram(velocity, bins=edges)
+    corner = corner_readouts(
+        time_s,
+        signals["damper_velocity_m_s"],
+        signals["bump_stop_force_n"],
+        signals["rebound_stop_force_n"],
+        signals["tire_force_n"],
+        static_n,
+        energy_j,
+    )
     return QuarterCarRun(
         time_s=time_s,
         distance_m=distance_m,
         road_m=road_m,
         signals=signals,
         static_tire_load_n=static_n,
-        in_contact=in_contact,
-        airborne_time_s=float(np.count_nonzero(airborne) * h),
-        first_lift_off_time_s=float(time_s[np.argmax(airborne)]) if airborne.any() else None,
-        bump_stop_contact_time_s=float(np.count_nonzero(signals["bump_stop_force_n"] > 0.0) * h),
-        rebound_stop_contact_time_s=float(
-            np.count_nonzero(signals["rebound_stop_force_n"] > 0.0) * h
-        ),
+        in_contact=corner.in_contact,
+        airborne_time_s=corner.airborne_time_s,
+        first_lift_off_time_s=corner.first_lift_off_time_s,
+        bump_stop_contact_time_s=corner.bump_stop_contact_time_s,
+        rebound_stop_contact_time_s=corner.rebound_stop_contact_time_s,
         damper_energy_j=energy_j,
-        histogram_edges_m_s=edges,
-        histogram_time_fraction=counts / time_s.size,
+        histogram_edges_m_s=corner.histogram_edges_m_s,
+        histogram_time_fraction=corner.histogram_time_fraction,
         extremes=extremes,
         sub_steps=sub,
     )

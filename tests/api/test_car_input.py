@@ -21,6 +21,7 @@ MODEL_OF = {  # the request schemas' car model, by the vehicle schema they hold
     "QuarterCarVehicle": "quarter_car",
     "QuarterCarNonlinearVehicle": "quarter_car",
     "HalfCarVehicle": "half_car",
+    "HalfCarNonlinearVehicle": "half_car",
     "PitchBounceVehicle": "pitch_bounce",
     "FullCarVehicle": "full_car",
 }

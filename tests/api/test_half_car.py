@@ -287,3 +287,32 @@ def test_a_random_road_of_a_psd_model(client: TestClient) -> None:
         response = client.post("/api/v1/half-car/simulate", json={**base, "road": road})
         assert response.status_code == 422
         assert "give either road_class or psd" in strict_json(response.content)["message"]
+
+
+def test_a_nonlinear_axle_simulates_with_its_corner_fields(client: TestClient) -> None:
+    """An axle's block makes the run nonlinear: each axle's corner fields are filled (the rear,
+    linear, too), a bump stop is hit and the front wheel flies in an 8 cm pothole at 15 m/s;
+    without a block the fields are null and the answer is the exact linear one."""
+    from olley_shared.schemas.half_car import LECTURE_HALF_CAR
+
+    vehicle = {**LECTURE_HALF_CAR}
+    vehicle["front"] = {**vehicle["front"], "nonlinear": {  # type: ignore[dict-item]
+        "motion_ratio": 0.8, "bump_stop": {"gap_m": 0.02, "rate_n_per_m": 2e5}}}  # fmt: skip
+    road = {"kind": "pothole", "depth_m": 0.1, "length_m": 0.8, "start_m": 3.0}
+    body = {"vehicle": vehicle, "road": road, "speed_m_s": 15.0, "duration_s": 2.0,
+            "time_step_s": 0.001}  # fmt: skip
+    answer = post_ok(client, "/api/v1/half-car/simulate", body)
+    assert answer["sub_steps"] >= 1
+    assert answer["front_bump_stop_contact_time_s"] > 0 and answer["front_airborne_time_s"] > 0
+    assert answer["front_lift_off_time_s"] == pytest.approx(
+        answer["time_s"][answer["front_in_contact"].index(False)]
+    )
+    assert answer["rear_bump_stop_force_n"] == [0.0] * len(answer["time_s"])
+    assert sum(answer["rear_damper_velocity_histogram"]["time_fraction"]) == pytest.approx(1.0)
+    linear = post_ok(client, "/api/v1/half-car/simulate", {**body, "vehicle": LECTURE_HALF_CAR})
+    assert linear["sub_steps"] == 0 and linear["front_damper_force_n"] is None
+    bad = {**body, "vehicle": {**vehicle, "front": {**vehicle["front"], "nonlinear": {
+        "motion_ratio": -1.0}}}}  # fmt: skip
+    response = client.post("/api/v1/half-car/simulate", json=bad)
+    assert response.status_code == 422
+    assert response.json()["message"].startswith("body.vehicle.front.nonlinear.motion_ratio")

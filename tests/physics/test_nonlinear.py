@@ -324,3 +324,41 @@ def test_a_rough_road_flies_the_wheel_and_hits_the_stop() -> None:
     assert linear.metrics["bump_stop_fraction"].mean == 0.0
     tire = "dynamic_tire_load_rms_n"
     assert rough.metrics[tire].mean < linear.metrics[tire].mean
+
+
+# --- The half car ---------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    "road", [CosineBump(0.05, 0.5, 2.0), Pothole(0.04, 0.8, 1.0), Sine(0.01, 7.0)]
+)
+def test_straight_tables_on_the_half_car_are_the_linear_half_car(road: object) -> None:
+    # Each axle's damper as a table of one corner's share (c/2), no stops, the tires glued:
+    # within 1e-4 of each signal's range of the exact linear half car (Van Loan).
+    from olley.physics.nonlinear.half_car import simulate_half_car_nonlinear
+    from olley.physics.simulation import SIGNAL_NAMES, simulate_half_car
+
+    from tests.physics.vehicles import LECTURE_HALF_CAR as HALF
+
+    exact = simulate_half_car(HALF, road, 12.0, 2.0, 0.001, seat_position_m=0.3)  # type: ignore[arg-type]
+    f, r = HALF.front.damping_n_s_per_m / 2, HALF.rear.damping_n_s_per_m / 2
+    front = Nonlinear(damper=TableDamper((-1.0, 0.0, 1.0), (-f, 0.0, f)), tire_lift_off=False)
+    rear = Nonlinear(damper=TableDamper((-1.0, 0.0, 1.0), (-r, 0.0, r)), tire_lift_off=False)
+    stepped, corners = simulate_half_car_nonlinear(
+        HALF,
+        road,
+        12.0,
+        2.0,
+        0.001,
+        front=front,
+        rear=rear,
+        seat_position_m=0.3,  # type: ignore[arg-type]
+    )
+    for name in (*SIGNAL_NAMES, "seat_acceleration_m_s2"):
+        expected = getattr(exact, name)
+        assert np.max(np.abs(getattr(stepped, name) - expected)) <= 1e-4 * np.ptp(expected), name
+    # the corner's damper force is one corner's: half the axle's c ẋ
+    travel_rate = corners["front"].damper_velocity_m_s
+    np.testing.assert_allclose(
+        corners["front"].damper_force_n, f * travel_rate, rtol=0, atol=1e-9 * f
+    )

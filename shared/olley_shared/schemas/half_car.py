@@ -10,7 +10,14 @@ from __future__ import annotations
 import itertools
 from typing import Annotated, Literal, cast
 
-from pydantic import ConfigDict, Field, ValidationInfo, field_validator, model_validator
+from pydantic import (
+    ConfigDict,
+    Field,
+    ValidationInfo,
+    create_model,
+    field_validator,
+    model_validator,
+)
 from pydantic.config import JsonDict
 
 from olley_shared import lecture_vehicles
@@ -27,6 +34,7 @@ from olley_shared.schemas.common import (
     quantity,
     renamed,
 )
+from olley_shared.schemas.corner import NonlinearIn, corner_fields
 from olley_shared.schemas.pitch_bounce import PitchBounceVehicle
 from olley_shared.schemas.quarter_car import DAMPED_FREQUENCY, NATURAL_FREQUENCY, QuarterCarVehicle
 from olley_shared.schemas.road import PsdModel
@@ -77,6 +85,24 @@ class HalfCarVehicle(ApiModel):
     )
     front: Axle = Field(description="The front axle.")
     rear: Axle = Field(description="The rear axle.")
+
+
+class NonlinearAxle(Axle):
+    """An axle (axle totals) whose two corners may be nonlinear."""
+
+    nonlinear: NonlinearIn | None = Field(
+        default=None,
+        description="One of the axle's two identical corners (its forces count twice): damper "
+        "curve, stops, motion ratio, tire lift-off; only the simulation reads it. Default null: "
+        "the linear axle.",
+    )
+
+
+class HalfCarNonlinearVehicle(HalfCarVehicle):
+    """The half car whose axles may be nonlinear (for ``/half-car/simulate``)."""
+
+    front: NonlinearAxle = Field(description="The front axle.")
+    rear: NonlinearAxle = Field(description="The rear axle.")
 
 
 class HalfCarVehicleRequest(CarRequest):
@@ -448,7 +474,10 @@ class HalfCarSimulationRequest(CarRequest, SimulationRun):
         }
     )
 
-    vehicle: HalfCarVehicle = Field(description="The half car.")
+    vehicle: HalfCarNonlinearVehicle = Field(
+        description="The half car; an axle's ``nonlinear`` block makes the run nonlinear (RK4 at "
+        "time_step_s, 1 ms advised), else it is the linear car, exact."
+    )
     seat_position_m: float | None = quantity(
         "Seat position x along the body from the CG, positive towards the front; its vertical "
         "acceleration is simulated too. Default null: no seat",
@@ -503,14 +532,8 @@ class SimulationExtremes(ApiModel):
     )
 
 
-class HalfCarSimulationResponse(ApiModel):
-    """Answer of ``POST /api/v1/half-car/simulate``: time histories, one value per ``time_s``.
-
-    The values at each ``time_s`` are those of the continuous road, whatever time_step_s: a
-    bump, pothole, step or sine is integrated in closed form, a sampled or random profile as the
-    line between its own samples. ``extremes`` and the lift-off times are found between the
-    samples too.
-    """
+class _HalfCarSimulationBase(ApiModel):
+    """The time histories of ``/half-car/simulate`` (see :class:`HalfCarSimulationResponse`)."""
 
     time_s: list[float] = Field(description="Time [s], from 0 by time_step_s.")
     front_distance_m: list[float] = curve("Distance of the front wheel along the road", "m")
@@ -561,3 +584,25 @@ class HalfCarSimulationResponse(ApiModel):
     excitation_frequency_hz: float | None = Field(
         description="V/λ for a sine, V/ℓ for a bump or pothole [Hz]; null for a step or samples."
     )
+    sub_steps: int = Field(
+        default=0,
+        description="RK4 steps per time step of a nonlinear run; 0 for the linear car, exact.",
+    )
+
+
+_HalfCarCorners: type[ApiModel] = create_model(
+    "_HalfCarCorners", __base__=ApiModel, **corner_fields("front_"), **corner_fields("rear_")
+)
+
+
+class HalfCarSimulationResponse(_HalfCarCorners, _HalfCarSimulationBase):
+    """Answer of ``POST /api/v1/half-car/simulate``: time histories, one value per ``time_s``.
+
+    The values at each ``time_s`` are those of the continuous road, whatever time_step_s: a
+    bump, pothole, step or sine is integrated in closed form, a sampled or random profile as the
+    line between its own samples. ``extremes`` and the lift-off times are found between the
+    samples too.
+
+    Then each axle's corner fields (``front_damper_force_n``, ``rear_airborne_time_s``...) of a
+    nonlinear run; null for the linear car.
+    """

@@ -6,9 +6,9 @@ from pydantic import Field
 
 from olley_shared.schemas.car_input import PresetModel
 from olley_shared.schemas.common import ApiModel, quantity
+from olley_shared.schemas.corner import TableDamperIn
 from olley_shared.schemas.full_car import FullCarVehicle
 from olley_shared.schemas.half_car import HalfCarVehicle
-from olley_shared.schemas.nonlinear import TableDamperIn
 from olley_shared.schemas.pitch_bounce import PitchBounceVehicle
 from olley_shared.schemas.quarter_car import QuarterCarVehicle
 

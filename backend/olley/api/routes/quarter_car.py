@@ -292,13 +292,41 @@ def simulate(
     return curve_response(quarter_car.simulate(body, settings.max_simulation_samples), media)
 
 
+_MONTE_CARLO_EXAMPLES = {
+    "linear": {
+        "summary": "The sedan's linear quarter car on class C at 20 m/s: 4 roads of 200 m",
+        "value": {
+            "preset": "sedan",
+            "road": {"kind": "iso8608", "road_class": "C"},
+            "speed_m_s": 20.0,
+            "realizations": 4,
+            "length_m": 200.0,
+        },
+    },
+    "stops": {
+        "summary": "A corner with a 1 cm bump-stop gap and lift-off on class F at 25 m/s",
+        "value": {
+            "vehicle": {**_LECTURE_DAMPED, "nonlinear": {
+                "bump_stop": {"gap_m": 0.01, "rate_n_per_m": 500000.0}}},
+            "road": {"kind": "iso8608", "road_class": "F"},
+            "speed_m_s": 25.0,
+            "realizations": 4,
+            "length_m": 200.0,
+            "seed": 1,
+        },
+    },
+}  # fmt: skip
+
+
 @router.post(
     "/monte-carlo",
     response_model=QuarterCarMonteCarloResponse,
     responses=ERROR_RESPONSES,
     summary="Monte Carlo over realizations of a road PSD: the nonlinear car's random figures",
 )
-def monte_carlo(body: QuarterCarMonteCarloRequest) -> Response:
+def monte_carlo(
+    body: Annotated[QuarterCarMonteCarloRequest, Body(openapi_examples=_MONTE_CARLO_EXAMPLES)],
+) -> Response:
     """The quarter car, linear or with its nonlinear corner, driven over ``realizations`` roads
     synthesised from the PSD in the band [n_min, n_max] (random phases, each road its own seed
     drawn from ``seed``: the same seed, the same answer). Each road gives time averages after a

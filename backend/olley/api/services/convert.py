@@ -20,8 +20,16 @@ from typing import Any, TypeVar
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from olley_shared.schemas.common import FrequencyGrid, PeakOut
+from olley_shared.schemas.corner import (
+    DamperVelocityHistogram,
+    DigressiveDamperIn,
+    NonlinearIn,
+    PresetDamperIn,
+    TableDamperIn,
+)
 from olley_shared.schemas.full_car import FullCarVehicle
 from olley_shared.schemas.half_car import (
+    Axle,
     BumpRoad,
     HalfCarEquivalentsResponse,
     HalfCarFrequencyResponse,
@@ -38,12 +46,6 @@ from olley_shared.schemas.half_car import (
     SimulationExtremes,
     SineRoad,
     StepRoad,
-)
-from olley_shared.schemas.nonlinear import (
-    DigressiveDamperIn,
-    NonlinearIn,
-    PresetDamperIn,
-    TableDamperIn,
 )
 from olley_shared.schemas.pitch_bounce import (
     OlleyRuleOut,
@@ -73,6 +75,7 @@ from olley.physics import quarter_car as core_quarter_car
 from olley.physics import road_psd as core_road_psd
 from olley.physics import roads as core_roads
 from olley.physics.grid import frequency_grid
+from olley.physics.nonlinear.half_car import CornerRun
 from olley.physics.olley_rules import OlleyRule, RideFrequencyBalance
 from olley.physics.peaks import curve_peaks
 from olley.physics.simulation import HalfCarSimulation
@@ -236,9 +239,13 @@ def half_car(vehicle: HalfCarVehicle) -> core_half_car.HalfCar:
         pitch_radius_of_gyration_m=vehicle.pitch_radius_of_gyration_m,
         front_axle_to_cg_m=vehicle.front_axle_to_cg_m,
         rear_axle_to_cg_m=vehicle.rear_axle_to_cg_m,
-        front=core_half_car.Axle(**vehicle.front.model_dump()),
-        rear=core_half_car.Axle(**vehicle.rear.model_dump()),
+        front=core_half_car.Axle(**vehicle.front.model_dump(include=_AXLE_FIELDS)),
+        rear=core_half_car.Axle(**vehicle.rear.model_dump(include=_AXLE_FIELDS)),
     )
+
+
+_AXLE_FIELDS = set(Axle.model_fields)
+"""The linear axle's fields (a nonlinear axle's block is converted by :func:`nonlinear`)."""
 
 
 def full_car(vehicle: FullCarVehicle) -> core_full_car.FullCar:
@@ -620,3 +627,23 @@ def half_car_simulation(
         ),
         excitation_frequency_hz=optional_finite(excitation_frequency_hz),
     )
+
+
+def corner_answer(run: CornerRun) -> dict[str, Any]:
+    """A nonlinear corner's answer fields, without the corner's prefix (every number finite)."""
+    r = run.readouts
+    return {
+        "damper_velocity_m_s": finite_list(run.damper_velocity_m_s, "damper_velocity_m_s"),
+        "damper_force_n": finite_list(run.damper_force_n, "damper_force_n"),
+        "bump_stop_force_n": finite_list(run.bump_stop_force_n, "bump_stop_force_n"),
+        "rebound_stop_force_n": finite_list(run.rebound_stop_force_n, "rebound_stop_force_n"),
+        "in_contact": r.in_contact.tolist(),
+        "airborne_time_s": r.airborne_time_s,
+        "bump_stop_contact_time_s": r.bump_stop_contact_time_s,
+        "rebound_stop_contact_time_s": r.rebound_stop_contact_time_s,
+        "damper_energy_j": finite(r.damper_energy_j, "damper_energy_j"),
+        "damper_velocity_histogram": DamperVelocityHistogram.model_construct(
+            edges_m_s=finite_list(r.histogram_edges_m_s, "histogram edges"),
+            time_fraction=finite_list(r.histogram_time_fraction, "histogram"),
+        ),
+    }

@@ -36,6 +36,8 @@ from olley.physics.half_car import (
     half_car_modes,
     half_car_response,
 )
+from olley.physics.nonlinear import Nonlinear
+from olley.physics.nonlinear.half_car import simulate_half_car_nonlinear
 from olley.physics.roads import ImpulsiveStepError, excitation_frequency_hz
 from olley.physics.simulation import simulate_half_car
 
@@ -94,6 +96,14 @@ def simulate(body: HalfCarSimulationRequest, max_samples: int) -> HalfCarSimulat
 
 
 def simulate_of(car: HalfCar, body: HalfCarSimulationRequest) -> HalfCarSimulationResponse:
+    blocks = {
+        name: None
+        if axle.nonlinear is None
+        else convert.nonlinear(axle.nonlinear, ("body", "vehicle", name, "nonlinear"))
+        for name, axle in (("front", body.vehicle.front), ("rear", body.vehicle.rear))
+    }
+    if any(block is not None for block in blocks.values()):
+        return _nonlinear_simulation(car, body, blocks["front"], blocks["rear"])
     road = convert.road(body.road)
     try:
         result = simulate_half_car(
@@ -162,3 +172,25 @@ def random_response_of(car: HalfCar, body: HalfCarRandomRequest) -> HalfCarRando
         if body.include_ride_limiting_speed
         else None,
     )
+
+
+def _nonlinear_simulation(
+    car: HalfCar,
+    body: HalfCarSimulationRequest,
+    front: Nonlinear | None,
+    rear: Nonlinear | None,
+) -> HalfCarSimulationResponse:
+    """The half car with nonlinear axles, by the batched RK4 engine, with each axle's corner
+    fields."""
+    road = convert.road(body.road)
+    result, corners = simulate_half_car_nonlinear(
+        car, road, body.speed_m_s, body.duration_s, body.time_step_s, body.start_distance_m,
+        front, rear, body.seat_position_m,
+    )  # fmt: skip
+    answer = convert.half_car_simulation(result, excitation_frequency_hz(road, body.speed_m_s))
+    fields = {
+        f"{name}_{key}": value
+        for name, run in corners.items()
+        for key, value in convert.corner_answer(run).items()
+    }
+    return answer.model_copy(update={**fields, "sub_steps": corners["front"].sub_steps})

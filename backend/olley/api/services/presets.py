@@ -11,7 +11,7 @@ from __future__ import annotations
 from typing import Any, cast
 
 from olley_shared.schemas.car_input import PresetModel, register_preset_resolver
-from olley_shared.schemas.nonlinear import TableDamperIn
+from olley_shared.schemas.corner import TableDamperIn
 from olley_shared.schemas.presets import DamperPresetOut, Preset, PresetsResponse
 
 from olley import vehicles

@@ -9,9 +9,9 @@ from dataclasses import replace
 from typing import cast
 
 from olley_shared.schemas.comfort import ComfortWords
+from olley_shared.schemas.corner import DamperVelocityHistogram
 from olley_shared.schemas.half_car import SignalExtremesOut
 from olley_shared.schemas.nonlinear import (
-    DamperVelocityHistogram,
     EstimateOut,
     MonteCarloMetrics,
     QuarterCarMonteCarloRequest,

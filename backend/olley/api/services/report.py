@@ -24,6 +24,7 @@ from olley_shared.schemas.full_car import (
 from olley_shared.schemas.half_car import (
     HalfCarEquivalentsResponse,
     HalfCarFrequencyRequest,
+    HalfCarNonlinearVehicle,
     HalfCarSimulationRequest,
 )
 from olley_shared.schemas.pitch_bounce import PitchBounceModesRequest
@@ -133,7 +134,8 @@ def _run(body: HalfCarReportRequest, section: ReportSection) -> dict[str, Any]:
 
 def simulation_request(body: HalfCarReportRequest) -> HalfCarSimulationRequest:
     """The ``/half-car/simulate`` over the report's road."""
-    return HalfCarSimulationRequest(vehicle=body.vehicle, **_run(body, "simulation"))
+    vehicle = HalfCarNonlinearVehicle.model_validate(body.vehicle.model_dump())
+    return HalfCarSimulationRequest(vehicle=vehicle, **_run(body, "simulation"))
 
 
 def study_values(study_value: float, parameter: str) -> list[float]:

@@ -121,7 +121,7 @@ def batch_model(cars: Sequence[QuarterCar], blocks: Sequence[Nonlinear]) -> Batc
     return stack([quarter_car_spec(c, b) for c, b in zip(cars, blocks, strict=True)])
 
 
-def _samples(duration_s: float, time_step_s: float) -> int:
+def sample_count(duration_s: float, time_step_s: float) -> int:
     """floor(T/h) + 1 samples, within :data:`MAX_SIMULATION_SAMPLES`."""
     positive("duration_s", duration_s)
     positive("time_step_s", time_step_s)
@@ -221,8 +221,8 @@ def _nonlinear(
         "rebound_stop_force_n": corner[:, 3],
         "tire_force_n": run.tire[0, :, 0],
     }
-    if block.damper is None:  # the linear damper, at the wheel
-        signals["damper_force_n"] = car.damping_n_s_per_m * corner[:, 0] / block.motion_ratio
+    if block.damper is None:  # the linear damper c ẋ at the wheel: c v_d / r² at the damper
+        signals["damper_force_n"] = car.damping_n_s_per_m * corner[:, 0] / block.motion_ratio**2
     time_s = np.arange(samples, dtype=np.float64) * time_step_s
     extremes = {name: _extremes(time_s, values) for name, values in signals.items()}
     energy = float(run.damper_energy_j[0, -1, 0])
@@ -271,7 +271,7 @@ def simulate_quarter_car(
     """
     positive("speed_m_s", speed_m_s)
     finite("start_distance_m", start_distance_m)
-    samples = _samples(duration_s, time_step_s)
+    samples = sample_count(duration_s, time_step_s)
     if isinstance(road, Step) and road.rise_length_m == 0.0 and car.tire_damping_n_s_per_m > 0:
         raise ImpulsiveStepError()
     if nonlinear is None:

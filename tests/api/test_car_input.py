@@ -24,6 +24,7 @@ MODEL_OF = {  # the request schemas' car model, by the vehicle schema they hold
     "HalfCarNonlinearVehicle": "half_car",
     "PitchBounceVehicle": "pitch_bounce",
     "FullCarVehicle": "full_car",
+    "FullCarNonlinearVehicle": "full_car",
 }
 
 

@@ -230,3 +230,37 @@ def test_a_road_per_track_and_its_refusals(client: TestClient) -> None:
     sampled = {**body, "right_road": {"kind": "random", "road_class": "C", "seed": 1}}
     refused = client.post("/api/v1/full-car/simulate", json=sampled)
     assert refused.status_code == 422 and "must be analytic" in refused.json()["message"]
+
+
+def test_nonlinear_axles_simulate_the_full_car_with_each_corners_fields(
+    client: TestClient,
+) -> None:
+    """A front block on the sedan's full car: every corner's fields filled, the left-only
+    pothole flies the front left wheel and not the front right; the core's answer for the same
+    car; without a block the fields are null."""
+    import numpy as np
+    from olley.api.services import convert
+    from olley.physics.nonlinear import BumpStop, Nonlinear
+    from olley.physics.nonlinear.full_car import simulate_full_car_nonlinear
+    from olley.physics.roads import Pothole
+    from olley_shared.schemas.full_car import FullCarVehicle
+
+    presets = client.get("/api/v1/presets").json()["presets"]
+    car = next(p for p in presets if p["key"] == "sedan")["full_car"]
+    vehicle = {**car, "front": {**car["front"], "nonlinear": {
+        "bump_stop": {"gap_m": 0.02, "rate_n_per_m": 2e5}}}}  # fmt: skip
+    road = {"kind": "pothole", "depth_m": 0.1, "length_m": 0.8, "start_m": 3.0}
+    body = {"vehicle": vehicle, "road": road, "tracks": "left", "speed_m_s": 15.0,
+            "duration_s": 1.5, "time_step_s": 0.001}  # fmt: skip
+    answer = client.post("/api/v1/full-car/simulate", json=body).json()
+    assert answer["sub_steps"] >= 1
+    assert answer["front_left_airborne_time_s"] > 0 == answer["front_right_airborne_time_s"]
+    assert answer["lift_off_time_s"]["front_left"] is not None
+    core, corners = simulate_full_car_nonlinear(
+        convert.full_car(FullCarVehicle.model_validate(car)), Pothole(0.1, 0.8, 3.0), 15.0, 1.5,
+        "left", 0.001, front=Nonlinear(bump_stop=BumpStop(0.02, 2e5)),
+    )  # fmt: skip
+    np.testing.assert_array_equal(answer["roll_rad"], core.signals["roll_rad"])
+    assert answer["rear_left_damper_energy_j"] == corners["rear_left"].readouts.damper_energy_j
+    linear = client.post("/api/v1/full-car/simulate", json={**body, "vehicle": car}).json()
+    assert linear["sub_steps"] == 0 and linear["front_left_damper_force_n"] is None

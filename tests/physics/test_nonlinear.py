@@ -362,3 +362,30 @@ def test_straight_tables_on_the_half_car_are_the_linear_half_car(road: object) -
     np.testing.assert_allclose(
         corners["front"].damper_force_n, f * travel_rate, rtol=0, atol=1e-9 * f
     )
+
+
+# --- The full car ---------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("tracks", ["left", "both"])
+def test_straight_tables_on_the_full_car_are_the_linear_full_car(tracks: str) -> None:
+    # Each wheel's damper as a table, no stops, the tires glued: within 1e-4 of each signal's
+    # range of the exact linear full car, a bump under the left wheels (and a pothole under the
+    # right ones for "both").
+    from olley.physics.nonlinear.full_car import simulate_full_car_nonlinear
+    from olley.physics.simulation import simulate_full_car
+    from olley.vehicles import PRESETS
+
+    car = next(p for p in PRESETS if p.key == "sedan").full_car
+    assert car is not None
+    f, r = car.front.damping_n_s_per_m, car.rear.damping_n_s_per_m
+    front = Nonlinear(damper=TableDamper((-1.0, 0.0, 1.0), (-f, 0.0, f)), tire_lift_off=False)
+    rear = Nonlinear(damper=TableDamper((-1.0, 0.0, 1.0), (-r, 0.0, r)), tire_lift_off=False)
+    right = Pothole(0.04, 0.8, 3.0) if tracks == "both" else None
+    run = (car, CosineBump(0.05, 0.5, 2.0), 10.0, 2.0, tracks, 0.001, 0.0, right, (0.3, 0.4))
+    exact = simulate_full_car(*run)  # type: ignore[arg-type]
+    stepped, _ = simulate_full_car_nonlinear(*run, front=front, rear=rear)  # type: ignore[arg-type]
+    for name, expected in exact.signals.items():
+        span = np.ptp(expected)
+        if span > 1e-9:
+            assert np.max(np.abs(stepped.signals[name] - expected)) <= 1e-4 * span, name

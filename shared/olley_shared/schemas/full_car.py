@@ -25,6 +25,7 @@ from olley_shared.schemas.common import (
     quantity,
     renamed,
 )
+from olley_shared.schemas.corner import NonlinearIn, corner_fields
 from olley_shared.schemas.half_car import (
     HalfCarVehicle,
     RoadInput,
@@ -36,6 +37,7 @@ from olley_shared.schemas.quarter_car import DAMPED_FREQUENCY, NATURAL_FREQUENCY
 from olley_shared.schemas.random_response import SpatialBand
 from olley_shared.schemas.road import PsdModel
 from olley_shared.vocabulary import (
+    FULL_CAR_CORNERS,
     FULL_CAR_SIGNAL_NAMES,
     FullCarInputs,
     FullCarModeName,
@@ -99,6 +101,23 @@ class FullCarVehicle(ApiModel):
     )
     front: FullCarAxle = Field(description="The front axle, per wheel.")
     rear: FullCarAxle = Field(description="The rear axle, per wheel.")
+
+
+class FullCarNonlinearAxle(FullCarAxle):
+    """A full-car axle (per wheel) whose two corners may be nonlinear."""
+
+    nonlinear: NonlinearIn | None = Field(
+        default=None,
+        description="Both corners of the axle, nonlinear: damper curve, stops, motion ratio, tire "
+        "lift-off; only the simulation reads it. Default null: the linear axle.",
+    )
+
+
+class FullCarNonlinearVehicle(FullCarVehicle):
+    """The full car whose axles may be nonlinear (for ``/full-car/simulate``)."""
+
+    front: FullCarNonlinearAxle = Field(description="The front axle, per wheel.")
+    rear: FullCarNonlinearAxle = Field(description="The rear axle, per wheel.")
 
 
 class FullCarVehicleRequest(CarRequest):
@@ -341,7 +360,10 @@ class FullCarSimulationRequest(CarRequest, SimulationRun):
         }
     )
 
-    vehicle: FullCarVehicle = Field(description="The full car.")
+    vehicle: FullCarNonlinearVehicle = Field(
+        description="The full car; an axle's ``nonlinear`` block makes the run nonlinear (RK4 at "
+        "time_step_s, 1 ms advised), else it is the linear car, exact."
+    )
     tracks: Tracks = Field(
         default="both",
         description='"both" (the road under both tracks: the half car), "left" or "right" (the '
@@ -426,6 +448,10 @@ class _FullCarSimulationBase(ApiModel):
         description="Vertical acceleration at the seat z̈ − x θ̈ + y φ̈ [m/s²], from the equations "
         "of motion; null without seat_x_m or seat_y_m.",
     )
+    sub_steps: int = Field(
+        default=0,
+        description="RK4 steps per time step of a nonlinear run; 0 for the linear car, exact.",
+    )
 
 
 FullCarSimulationResponse: type[_FullCarSimulationBase] = create_model(
@@ -433,4 +459,5 @@ FullCarSimulationResponse: type[_FullCarSimulationBase] = create_model(
     __base__=_FullCarSimulationBase,
     __doc__="Answer of ``POST /api/v1/full-car/simulate``.",
     **_signal_lists(),
+    **{k: v for corner in FULL_CAR_CORNERS for k, v in corner_fields(f"{corner}_").items()},
 )

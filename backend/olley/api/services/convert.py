@@ -21,13 +21,12 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from olley_shared.schemas.common import FrequencyGrid, PeakOut
 from olley_shared.schemas.corner import (
-    DamperVelocityHistogram,
     DigressiveDamperIn,
     NonlinearIn,
     PresetDamperIn,
     TableDamperIn,
 )
-from olley_shared.schemas.full_car import FullCarVehicle
+from olley_shared.schemas.full_car import FullCarAxle, FullCarVehicle
 from olley_shared.schemas.half_car import (
     Axle,
     BumpRoad,
@@ -245,6 +244,7 @@ def half_car(vehicle: HalfCarVehicle) -> core_half_car.HalfCar:
 
 
 _AXLE_FIELDS = set(Axle.model_fields)
+_FULL_AXLE_FIELDS = set(FullCarAxle.model_fields)
 """The linear axle's fields (a nonlinear axle's block is converted by :func:`nonlinear`)."""
 
 
@@ -258,8 +258,8 @@ def full_car(vehicle: FullCarVehicle) -> core_full_car.FullCar:
         rear_axle_to_cg_m=vehicle.rear_axle_to_cg_m,
         front_track_m=vehicle.front_track_m,
         rear_track_m=vehicle.rear_track_m,
-        front=core_full_car.FullCarAxle(**vehicle.front.model_dump()),
-        rear=core_full_car.FullCarAxle(**vehicle.rear.model_dump()),
+        front=core_full_car.FullCarAxle(**vehicle.front.model_dump(include=_FULL_AXLE_FIELDS)),
+        rear=core_full_car.FullCarAxle(**vehicle.rear.model_dump(include=_FULL_AXLE_FIELDS)),
     )
 
 
@@ -630,7 +630,8 @@ def half_car_simulation(
 
 
 def corner_answer(run: CornerRun) -> dict[str, Any]:
-    """A nonlinear corner's answer fields, without the corner's prefix (every number finite)."""
+    """A nonlinear corner's answer fields, without the corner's prefix, as plain data (every
+    number finite)."""
     r = run.readouts
     return {
         "damper_velocity_m_s": finite_list(run.damper_velocity_m_s, "damper_velocity_m_s"),
@@ -642,8 +643,8 @@ def corner_answer(run: CornerRun) -> dict[str, Any]:
         "bump_stop_contact_time_s": r.bump_stop_contact_time_s,
         "rebound_stop_contact_time_s": r.rebound_stop_contact_time_s,
         "damper_energy_j": finite(r.damper_energy_j, "damper_energy_j"),
-        "damper_velocity_histogram": DamperVelocityHistogram.model_construct(
-            edges_m_s=finite_list(r.histogram_edges_m_s, "histogram edges"),
-            time_fraction=finite_list(r.histogram_time_fraction, "histogram"),
-        ),
+        "damper_velocity_histogram": {  # plain data: the full car's answer is a dict
+            "edges_m_s": finite_list(r.histogram_edges_m_s, "histogram edges"),
+            "time_fraction": finite_list(r.histogram_time_fraction, "histogram"),
+        },
     }

@@ -8,6 +8,7 @@ from typing import Any, cast
 
 import numpy as np
 from olley_shared.schemas.comfort import ComfortWords
+from olley_shared.schemas.corner import corner_fields
 from olley_shared.schemas.full_car import (
     CornerFigure,
     FullCarCorners,
@@ -31,6 +32,8 @@ from olley.api.services.errors import InputError
 from olley.api.services.half_car import check_samples
 from olley.physics import full_car as core
 from olley.physics.comfort import comfort_rating
+from olley.physics.nonlinear.full_car import simulate_full_car_nonlinear
+from olley.physics.nonlinear.half_car import CornerRun
 from olley.physics.random_response import UndampedModeError
 from olley.physics.roads import ImpulsiveStepError
 from olley.physics.simulation import simulate_full_car
@@ -206,18 +209,26 @@ def seat_of(body: FullCarSimulationRequest) -> tuple[float, float] | None:
 def simulate_of(car: core.FullCar, body: FullCarSimulationRequest) -> dict[str, Any]:
     """A dict by the response model's fields (the signals' lists are many; built once, not
     validated twice)."""
+    blocks = {
+        name: None
+        if axle.nonlinear is None
+        else convert.nonlinear(axle.nonlinear, ("body", "vehicle", name, "nonlinear"))
+        for name, axle in (("front", body.vehicle.front), ("rear", body.vehicle.rear))
+    }
+    road = convert.road(body.road)
+    right = None if body.right_road is None else convert.road(body.right_road)
+    corners: dict[str, CornerRun] = {}
     try:
-        r = simulate_full_car(
-            car,
-            convert.road(body.road),
-            body.speed_m_s,
-            body.duration_s,
-            body.tracks,
-            body.time_step_s,
-            body.start_distance_m,
-            None if body.right_road is None else convert.road(body.right_road),
-            seat_of(body),
-        )
+        if any(block is not None for block in blocks.values()):
+            r, corners = simulate_full_car_nonlinear(
+                car, road, body.speed_m_s, body.duration_s, body.tracks, body.time_step_s,
+                body.start_distance_m, right, seat_of(body), blocks["front"], blocks["rear"],
+            )  # fmt: skip
+        else:
+            r = simulate_full_car(
+                car, road, body.speed_m_s, body.duration_s, body.tracks, body.time_step_s,
+                body.start_distance_m, right, seat_of(body),
+            )  # fmt: skip
     except ImpulsiveStepError as error:
         raise InputError(("body", "road", "rise_length_m"), str(error)) from None
     out: dict[str, Any] = {
@@ -241,4 +252,12 @@ def simulate_of(car: core.FullCar, body: FullCarSimulationRequest) -> dict[str, 
         }
         for name, e in r.extremes.items()
     }
+    for corner in core.CORNERS:
+        fields = convert.corner_answer(corners[corner]) if corners else dict.fromkeys(_CORNER_KEYS)
+        out.update({f"{corner}_{key}": value for key, value in fields.items()})
+    out["sub_steps"] = next(iter(corners.values())).sub_steps if corners else 0
     return out
+
+
+_CORNER_KEYS = tuple(corner_fields(""))
+"""The per-corner answer fields, without the corner's prefix."""

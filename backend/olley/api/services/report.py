@@ -18,6 +18,7 @@ from typing import Any, Literal, get_args
 from olley_shared.schemas.comfort import Iso2631BoundariesRequest, JanewayRequest
 from olley_shared.schemas.full_car import (
     FullCarFrequencyRequest,
+    FullCarNonlinearVehicle,
     FullCarRandomRequest,
     FullCarSimulationRequest,
 )
@@ -254,7 +255,7 @@ def full_car_simulation_request(body: HalfCarReportRequest) -> FullCarSimulation
     """The ``/full-car/simulate`` over the report's road under the full car's tracks."""
     full = _full_car(body)
     return FullCarSimulationRequest(
-        vehicle=full.vehicle,
+        vehicle=FullCarNonlinearVehicle.model_validate(full.vehicle.model_dump()),
         tracks=full.tracks,
         right_road=full.right_road,
         **_run(body, "full_car_simulation"),

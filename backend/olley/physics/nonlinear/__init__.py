@@ -8,7 +8,8 @@ engine       the batched fixed-step RK4 loop, compiled, for any car of masses, s
 model        every car (quarter, half, full) as the engine's model, and N designs side by side
 corners      one car's drive over its roads, and what a tuner reads from each corner
 quarter_car  the quarter car on it (and, without a block, on the exact linear engine)
-half_car     the half car with nonlinear axles
+half_car     the half car with nonlinear axles, and the readouts of a run's corner
+full_car     the full car with nonlinear axles
 monte_carlo  the quarter car over many road realisations of a PSD: means and confidence intervals
 """
 

@@ -80,7 +80,7 @@ def corner_readouts(
 
 def drive(
     spec: CarSpec,
-    roads: Sequence[Road],
+    roads: Sequence[Road | None],
     offsets_m: Sequence[float],
     speed_m_s: float,
     samples: int,
@@ -88,8 +88,9 @@ def drive(
     start_m: float,
     initial_q: FloatArray,
 ) -> BatchRun:
-    """One car over its roads: tire t on ``roads[t]`` at x_0 + V t + ``offsets_m[t]``, from
-    rest at ``initial_q`` (the static state on the road at t = 0), every signal recorded."""
+    """One car over its roads: tire t on ``roads[t]`` at x_0 + V t + ``offsets_m[t]`` (None: a
+    flat road), from rest at ``initial_q`` (the static state on the road at t = 0), every signal
+    recorded."""
     model = stack([spec])
     steps = samples - 1
     sub = sub_steps(model, time_step_s, steps)
@@ -98,8 +99,8 @@ def drive(
     zd = np.empty_like(z)
     for t, (road, offset) in enumerate(zip(roads, offsets_m, strict=True)):
         x = start_m + offset + speed_m_s * fine
-        z[0, :, t] = road_elevation_m(road, x)
-        zd[0, :, t] = speed_m_s * road_slope(road, x)
+        z[0, :, t] = 0.0 if road is None else road_elevation_m(road, x)
+        zd[0, :, t] = 0.0 if road is None else speed_m_s * road_slope(road, x)
     zd[0, 0] = 0.0  # at rest on the road, held at its height before the start
     n = spec.mass.size
     x0 = np.zeros((1, 2 * n))

@@ -52,7 +52,7 @@ class CornerRun:
     sub_steps: int
 
 
-def _extremes(time_s: FloatArray, values: FloatArray) -> SignalExtremes:
+def sampled_extremes(time_s: FloatArray, values: FloatArray) -> SignalExtremes:
     low, high = int(np.argmin(values)), int(np.argmax(values))
     return SignalExtremes(
         float(values[low]), float(values[high]), float(time_s[low]), float(time_s[high])
@@ -113,9 +113,9 @@ def simulate_half_car_nonlinear(
     for values in (*signals.values(), *(() if seat is None else (seat,))):
         if not np.all(np.isfinite(values)):
             raise ValueError("the simulated response overflows a float; use less extreme values")
-    extremes = {name: _extremes(time_s, signals[name]) for name in SIGNAL_NAMES}
+    extremes = {name: sampled_extremes(time_s, signals[name]) for name in SIGNAL_NAMES}
     if seat is not None:
-        extremes["seat_acceleration_m_s2"] = _extremes(time_s, seat)
+        extremes["seat_acceleration_m_s2"] = sampled_extremes(time_s, seat)
     front_air, rear_air = (~runs[n].readouts.in_contact for n in ("front", "rear"))
     simulation = HalfCarSimulation(
         time_s=time_s,
@@ -142,28 +142,40 @@ def _corner_runs(
     time_s: FloatArray,
     time_step_s: float,
 ) -> dict[str, CornerRun]:
-    """Each axle's corner of a half-car run: its damper and stops, and its readouts."""
-    corner, tire = run.corner[0], run.tire[0]
+    """Each axle's corner of a half-car run (a corner's linear damping: half the axle's)."""
     loads = static_axle_loads_n(car)
-    runs: dict[str, CornerRun] = {}
-    for c, (name, block) in enumerate(zip(("front", "rear"), corners, strict=True)):
-        axle = car.front if c == 0 else car.rear
-        force = corner[:, c, 1]
-        if block.damper is None:  # the linear damper, one corner's share: c ẋ/2 at the wheel
-            force = 0.5 * axle.damping_n_s_per_m * corner[:, c, 0] / block.motion_ratio**2
-        power = force * corner[:, c, 0]
-        energy = (
-            float(run.damper_energy_j[0, -1, c])
-            if block.damper is not None
-            else float(np.sum(0.5 * (power[1:] + power[:-1])) * time_step_s)
-        )
-        readouts = corner_readouts(
-            time_s, corner[:, c, 0], corner[:, c, 2], corner[:, c, 3], tire[:, c], loads[c], energy
-        )
-        runs[name] = CornerRun(
-            corner[:, c, 0], force, corner[:, c, 2], corner[:, c, 3], readouts, run.sub_steps
-        )
-    return runs
+    return {
+        name: corner_run(run, c, corners[c], 0.5 * axle.damping_n_s_per_m, loads[c], time_s)
+        for c, (name, axle) in enumerate((("front", car.front), ("rear", car.rear)))
+    }
+
+
+def corner_run(
+    run: BatchRun,
+    c: int,
+    block: Nonlinear,
+    damping_n_s_per_m: float,
+    static_load_n: float,
+    time_s: FloatArray,
+) -> CornerRun:
+    """Corner c of a one-design run: its damper (the curve's, or the linear damping c ẋ at
+    the wheel, c v_d / r² at the damper), its stops and its readouts."""
+    corner, tire = run.corner[0], run.tire[0]
+    velocity = corner[:, c, 0]
+    force = corner[:, c, 1]
+    if block.damper is None:
+        force = damping_n_s_per_m * velocity / block.motion_ratio**2
+    power = force * velocity
+    h = float(time_s[1] - time_s[0])
+    energy = (
+        float(run.damper_energy_j[0, -1, c])
+        if block.damper is not None
+        else float(np.sum(0.5 * (power[1:] + power[:-1])) * h)
+    )
+    readouts = corner_readouts(
+        time_s, velocity, corner[:, c, 2], corner[:, c, 3], tire[:, c], static_load_n, energy
+    )
+    return CornerRun(velocity, force, corner[:, c, 2], corner[:, c, 3], readouts, run.sub_steps)
 
 
 def _signals(car: HalfCar, run: BatchRun) -> dict[str, FloatArray]:

@@ -32,42 +32,6 @@ class QuarterCarSimulationRequest(CarRequest, SimulationRun):
 
     PRESET_MODEL = "quarter_car"
 
-    model_config = ConfigDict(
-        json_schema_extra={
-            "examples": [
-                {
-                    "preset": "sedan",
-                    "road": {"kind": "bump", "height_m": 0.05, "length_m": 0.5, "start_m": 2.0},
-                    "speed_m_s": 10.0,
-                    "duration_s": 2.0,
-                },
-                {
-                    "vehicle": {
-                        "sprung_mass_kg": 400.0,
-                        "unsprung_mass_kg": 40.0,
-                        "spring_rate_n_per_m": 25000.0,
-                        "tire_rate_n_per_m": 200000.0,
-                        "nonlinear": {
-                            "motion_ratio": 1.3,
-                            "damper": {
-                                "kind": "digressive",
-                                "compression_n_s_per_m": [2500.0, 600.0],
-                                "rebound_n_s_per_m": [5000.0, 1500.0],
-                                "compression_knee_m_s": 0.1,
-                                "rebound_knee_m_s": 0.1,
-                            },
-                            "bump_stop": {"gap_m": 0.03, "rate_n_per_m": 200000.0},
-                            "rebound_stop": {"gap_m": 0.04, "rate_n_per_m": 100000.0},
-                        },
-                    },
-                    "road": {"kind": "pothole", "depth_m": 0.08, "length_m": 0.6, "start_m": 2.0},
-                    "speed_m_s": 12.0,
-                    "duration_s": 1.5,
-                },
-            ]
-        }
-    )
-
     vehicle: QuarterCarNonlinearVehicle = Field(description="The quarter car.")
     time_step_s: float = quantity(
         "Output time step (the nonlinear car's RK4 step, cut finer where a stop or the damper "

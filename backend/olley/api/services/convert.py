@@ -643,8 +643,14 @@ def corner_answer(run: CornerRun) -> dict[str, Any]:
         "bump_stop_contact_time_s": r.bump_stop_contact_time_s,
         "rebound_stop_contact_time_s": r.rebound_stop_contact_time_s,
         "damper_energy_j": finite(r.damper_energy_j, "damper_energy_j"),
-        "damper_velocity_histogram": {  # plain data: the full car's answer is a dict
-            "edges_m_s": finite_list(r.histogram_edges_m_s, "histogram edges"),
-            "time_fraction": finite_list(r.histogram_time_fraction, "histogram"),
-        },
+        # plain data: the full car's answer is a dict
+        "damper_velocity_histogram": histogram(r.histogram_edges_m_s, r.histogram_time_fraction),
+    }
+
+
+def histogram(edges_m_s: ArrayLike, time_fraction: ArrayLike) -> dict[str, list[float]]:
+    """A damper-velocity histogram's fields (every number finite)."""
+    return {
+        "edges_m_s": finite_list(edges_m_s, "histogram edges"),
+        "time_fraction": finite_list(time_fraction, "histogram"),
     }

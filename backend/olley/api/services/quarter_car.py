@@ -174,8 +174,7 @@ def simulation_answer(run: QuarterCarRun) -> QuarterCarSimulationResponse:
         rebound_stop_contact_time_s=run.rebound_stop_contact_time_s,
         damper_energy_j=finite(run.damper_energy_j, "damper_energy_j"),
         damper_velocity_histogram=DamperVelocityHistogram.model_construct(
-            edges_m_s=finite_list(run.histogram_edges_m_s, "histogram edges"),
-            time_fraction=finite_list(run.histogram_time_fraction, "histogram"),
+            None, **convert.histogram(run.histogram_edges_m_s, run.histogram_time_fraction)
         ),
         extremes={
             name: SignalExtremesOut.model_construct(

@@ -14,6 +14,7 @@ from numpy.typing import NDArray
 from olley.physics.nonlinear.engine import BatchRun, run_batch, sub_steps
 from olley.physics.nonlinear.model import CarSpec, stack
 from olley.physics.roads import Road, road_elevation_m, road_slope
+from olley.physics.simulation.extremes import SignalExtremes
 
 FloatArray = NDArray[np.float64]
 
@@ -106,3 +107,11 @@ def drive(
     x0 = np.zeros((1, 2 * n))
     x0[0, :n] = initial_q
     return run_batch(model, x0, z, zd, np.zeros(1, np.int64), time_step_s, steps, sub)
+
+
+def sampled_extremes(time_s: FloatArray, values: FloatArray) -> SignalExtremes:
+    """A signal's smallest and largest sample, and when (the first time, for a tie)."""
+    low, high = int(np.argmin(values)), int(np.argmax(values))
+    return SignalExtremes(
+        float(values[low]), float(values[high]), float(time_s[low]), float(time_s[high])
+    )

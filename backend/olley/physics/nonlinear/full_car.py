@@ -14,14 +14,14 @@ from olley_shared.vocabulary import FULL_CAR_CORNERS, FULL_CAR_SIGNAL_NAMES, Tra
 
 from olley.physics._checks import finite, positive
 from olley.physics.full_car.model import FullCar, full_car_matrices
-from olley.physics.nonlinear.corners import drive
+from olley.physics.nonlinear.corners import drive, sampled_extremes
 from olley.physics.nonlinear.elements import Nonlinear
 from olley.physics.nonlinear.engine import BatchRun
-from olley.physics.nonlinear.half_car import CornerRun, corner_run, sampled_extremes
+from olley.physics.nonlinear.half_car import CornerRun, corner_run
 from olley.physics.nonlinear.model import LINEAR_CORNER, full_car_spec
-from olley.physics.nonlinear.quarter_car import sample_count
 from olley.physics.roads import Road, road_elevation_m
 from olley.physics.simulation import FullCarSimulation
+from olley.physics.simulation.engine import sample_count
 from olley.physics.simulation.full_car_simulation import body_points
 
 FloatArray = NDArray[np.float64]
@@ -75,6 +75,8 @@ def simulate_full_car_nonlinear(
     """
     positive("speed_m_s", speed_m_s)
     finite("start_distance_m", start_distance_m)
+    positive("duration_s", duration_s)
+    positive("time_step_s", time_step_s)
     samples = sample_count(duration_s, time_step_s)
     left, right = _corner_roads(road, right_road, tracks)
     roads = [left, right, left, right]

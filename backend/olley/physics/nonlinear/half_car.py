@@ -16,14 +16,18 @@ from numpy.typing import NDArray
 
 from olley.physics._checks import finite, positive
 from olley.physics.half_car.model import HalfCar, half_car_matrices, static_axle_loads_n
-from olley.physics.nonlinear.corners import CornerReadouts, corner_readouts, drive
+from olley.physics.nonlinear.corners import (
+    CornerReadouts,
+    corner_readouts,
+    drive,
+    sampled_extremes,
+)
 from olley.physics.nonlinear.elements import Nonlinear
 from olley.physics.nonlinear.engine import BatchRun
 from olley.physics.nonlinear.model import LINEAR_CORNER, half_car_spec
-from olley.physics.nonlinear.quarter_car import sample_count
 from olley.physics.roads import Road, road_elevation_m
 from olley.physics.simulation import SIGNAL_NAMES, HalfCarSimulation
-from olley.physics.simulation.extremes import SignalExtremes
+from olley.physics.simulation.engine import sample_count
 
 FloatArray = NDArray[np.float64]
 
@@ -50,13 +54,6 @@ class CornerRun:
     rebound_stop_force_n: FloatArray
     readouts: CornerReadouts
     sub_steps: int
-
-
-def sampled_extremes(time_s: FloatArray, values: FloatArray) -> SignalExtremes:
-    low, high = int(np.argmin(values)), int(np.argmax(values))
-    return SignalExtremes(
-        float(values[low]), float(values[high]), float(time_s[low]), float(time_s[high])
-    )
 
 
 def simulate_half_car_nonlinear(
@@ -91,6 +88,8 @@ def simulate_half_car_nonlinear(
     """
     positive("speed_m_s", speed_m_s)
     finite("start_distance_m", start_distance_m)
+    positive("duration_s", duration_s)
+    positive("time_step_s", time_step_s)
     samples = sample_count(duration_s, time_step_s)
     corners = (front or LINEAR_CORNER, rear or LINEAR_CORNER)
     spec = half_car_spec(car, *corners)

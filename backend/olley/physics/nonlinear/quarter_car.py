@@ -14,16 +14,14 @@ the total tire load (or its linear form without lift-off), W = (m_s + m_u) g.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
-from olley_shared.vocabulary import MAX_SIMULATION_SAMPLES
 
 from olley.physics._checks import finite, positive
-from olley.physics.nonlinear.corners import corner_readouts, drive
+from olley.physics.nonlinear.corners import corner_readouts, drive, sampled_extremes
 from olley.physics.nonlinear.elements import (
     Nonlinear,
     TableDamper,
@@ -38,7 +36,8 @@ from olley.physics.roads import (
     Step,
     road_elevation_m,
 )
-from olley.physics.simulation.engine import simulate
+from olley.physics.simulation.engine import sample_count, simulate
+from olley.physics.simulation.extremes import SignalExtremes
 from olley.physics.simulation.stepping import LinearModel
 
 FloatArray = NDArray[np.float64]
@@ -55,16 +54,6 @@ SIGNALS: tuple[str, ...] = (
     "tire_force_n",
 )
 """The simulated signals, in the order of :attr:`QuarterCarRun.signals`."""
-
-
-@dataclass(frozen=True)
-class Extremes:
-    """A signal's smallest and largest sample, and when."""
-
-    minimum: float
-    maximum: float
-    time_of_minimum_s: float
-    time_of_maximum_s: float
 
 
 @dataclass(frozen=True)
@@ -92,7 +81,7 @@ class QuarterCarRun:
     histogram_edges_m_s, histogram_time_fraction : ndarray
         The damper velocity's histogram (:func:`~olley.physics.nonlinear.corners.corner_readouts`):
         the fraction of the samples in each bin (they sum to 1).
-    extremes : dict of str to Extremes
+    extremes : dict of str to SignalExtremes
         Each signal's extremes over the samples.
     sub_steps : int
         RK4 steps per sample (0: the exact linear engine).
@@ -111,7 +100,7 @@ class QuarterCarRun:
     damper_energy_j: float
     histogram_edges_m_s: FloatArray
     histogram_time_fraction: FloatArray
-    extremes: dict[str, Extremes]
+    extremes: dict[str, SignalExtremes]
     sub_steps: int
 
 
@@ -121,31 +110,9 @@ def batch_model(cars: Sequence[QuarterCar], blocks: Sequence[Nonlinear]) -> Batc
     return stack([quarter_car_spec(c, b) for c, b in zip(cars, blocks, strict=True)])
 
 
-def sample_count(duration_s: float, time_step_s: float) -> int:
-    """floor(T/h) + 1 samples, within :data:`MAX_SIMULATION_SAMPLES`."""
-    positive("duration_s", duration_s)
-    positive("time_step_s", time_step_s)
-    steps = duration_s / time_step_s
-    if steps < 1.0 - 1e-9:
-        raise ValueError("duration_s must be at least one time_step_s")
-    if not steps + 1e-9 < MAX_SIMULATION_SAMPLES:
-        raise ValueError(
-            f"duration_s/time_step_s + 1 = {math.floor(steps + 1e-9) + 1} samples exceeds the "
-            f"limit of {MAX_SIMULATION_SAMPLES}; use a longer time step or a shorter duration"
-        )
-    return math.floor(steps + 1e-9) + 1
-
-
-def _extremes(time_s: FloatArray, values: FloatArray) -> Extremes:
-    low, high = int(np.argmin(values)), int(np.argmax(values))
-    return Extremes(
-        float(values[low]), float(values[high]), float(time_s[low]), float(time_s[high])
-    )
-
-
 def _linear(
     car: QuarterCar, road: Road, speed_m_s: float, samples: int, time_step_s: float, start_m: float
-) -> tuple[dict[str, FloatArray], dict[str, Extremes], float]:
+) -> tuple[dict[str, FloatArray], dict[str, SignalExtremes], float]:
     """Today's linear quarter car, exact (Van Loan): the signals, their extremes between the
     samples, and the damper's energy (the trapezoid of c ẋ² over the samples)."""
     a, b, c, d = quarter_car_state_space(car)
@@ -179,17 +146,17 @@ def _linear(
     signals["bump_stop_force_n"] = np.zeros(samples)
     signals["rebound_stop_force_n"] = np.zeros(samples)
     extremes = {
-        name: Extremes(
+        name: SignalExtremes(
             float(run.lowest[k]), float(run.highest[k]), float(run.t_low[k]), float(run.t_high[k])
         )
         for k, name in enumerate(names)
     }
     v = extremes["damper_velocity_m_s"]
-    extremes["damper_force_n"] = Extremes(
+    extremes["damper_force_n"] = SignalExtremes(
         damping * v.minimum, damping * v.maximum, v.time_of_minimum_s, v.time_of_maximum_s
     )
     for name in ("bump_stop_force_n", "rebound_stop_force_n"):
-        extremes[name] = Extremes(0.0, 0.0, 0.0, 0.0)
+        extremes[name] = SignalExtremes(0.0, 0.0, 0.0, 0.0)
     power = signals["damper_force_n"] * signals["damper_velocity_m_s"]
     energy = float(np.sum(0.5 * (power[1:] + power[:-1])) * time_step_s)
     return signals, extremes, energy
@@ -203,7 +170,7 @@ def _nonlinear(
     samples: int,
     time_step_s: float,
     start_m: float,
-) -> tuple[dict[str, FloatArray], dict[str, Extremes], float, int]:
+) -> tuple[dict[str, FloatArray], dict[str, SignalExtremes], float, int]:
     """The nonlinear quarter car by the batched RK4 engine (one design)."""
     z0 = float(road_elevation_m(road, np.array([start_m]))[0])
     spec = quarter_car_spec(car, block)
@@ -224,7 +191,7 @@ def _nonlinear(
     if block.damper is None:  # the linear damper c ẋ at the wheel: c v_d / r² at the damper
         signals["damper_force_n"] = car.damping_n_s_per_m * corner[:, 0] / block.motion_ratio**2
     time_s = np.arange(samples, dtype=np.float64) * time_step_s
-    extremes = {name: _extremes(time_s, values) for name, values in signals.items()}
+    extremes = {name: sampled_extremes(time_s, values) for name, values in signals.items()}
     energy = float(run.damper_energy_j[0, -1, 0])
     if block.damper is None:
         power = signals["damper_force_n"] * signals["damper_velocity_m_s"]
@@ -271,6 +238,8 @@ def simulate_quarter_car(
     """
     positive("speed_m_s", speed_m_s)
     finite("start_distance_m", start_distance_m)
+    positive("duration_s", duration_s)
+    positive("time_step_s", time_step_s)
     samples = sample_count(duration_s, time_step_s)
     if isinstance(road, Step) and road.rise_length_m == 0.0 and car.tire_damping_n_s_per_m > 0:
         raise ImpulsiveStepError()
@@ -301,7 +270,7 @@ def _readouts(
     signals: dict[str, FloatArray],
     static_n: float,
     energy_j: float,
-    extremes: dict[str, Extremes],
+    extremes: dict[str, SignalExtremes],
     sub: int,
 ) -> QuarterCarRun:
     """The run with what a tuner reads: contact, airborne and stop times, the histogram."""

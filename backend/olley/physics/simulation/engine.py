@@ -75,7 +75,7 @@ class Simulated:
     lift_off: list[float | None]
 
 
-def _sample_count(duration_s: float, time_step_s: float) -> int:
+def sample_count(duration_s: float, time_step_s: float) -> int:
     """floor(T/h) + 1 samples, checked against :data:`MAX_SIMULATION_SAMPLES`."""
     steps = duration_s / time_step_s
     if steps < 1.0 - 1e-9:
@@ -154,7 +154,7 @@ def simulate(
     positive("duration_s", duration_s)
     positive("time_step_s", time_step_s)
     finite("start_distance_m", start_distance_m)
-    samples = _sample_count(duration_s, time_step_s)
+    samples = sample_count(duration_s, time_step_s)
     pieces = _road_pieces_checked(roads, tire_damped)
     time_s = np.arange(samples, dtype=np.float64) * time_step_s
     front_distance = start_distance_m + speed_m_s * time_s

@@ -196,21 +196,24 @@ def _too_stiff(sub: int, time_step_s: float) -> str:
 
 
 @numba.njit(cache=True, inline="always", error_model="numpy")
-def _table(v: float, tv: FloatArray, tf: FloatArray, count: int) -> float:
-    if v <= tv[0]:
-        return float(tf[0] + (tf[1] - tf[0]) / (tv[1] - tv[0]) * (v - tv[0]))
+def _table(v: float, tv: FloatArray, tf: FloatArray, i: int, c: int, count: int) -> float:
+    """Damper curve (i, c) at v: linear between its points, along the end slopes beyond."""
+    if v <= tv[i, c, 0]:
+        slope = (tf[i, c, 1] - tf[i, c, 0]) / (tv[i, c, 1] - tv[i, c, 0])
+        return float(tf[i, c, 0] + slope * (v - tv[i, c, 0]))
     last = count - 1
-    if v >= tv[last]:
-        slope = (tf[last] - tf[last - 1]) / (tv[last] - tv[last - 1])
-        return float(tf[last] + slope * (v - tv[last]))
+    if v >= tv[i, c, last]:
+        slope = (tf[i, c, last] - tf[i, c, last - 1]) / (tv[i, c, last] - tv[i, c, last - 1])
+        return float(tf[i, c, last] + slope * (v - tv[i, c, last]))
     lo, hi = 0, last
     while hi - lo > 1:
         mid = (lo + hi) // 2
-        if tv[mid] <= v:
+        if tv[i, c, mid] <= v:
             lo = mid
         else:
             hi = mid
-    return float(tf[lo] + (tf[hi] - tf[lo]) * (v - tv[lo]) / (tv[hi] - tv[lo]))
+    slope = (tf[i, c, hi] - tf[i, c, lo]) / (tv[i, c, hi] - tv[i, c, lo])
+    return float(tf[i, c, lo] + slope * (v - tv[i, c, lo]))
 
 
 Params = tuple[
@@ -254,7 +257,7 @@ def _forces(
         vd = r * xd
         fd = 0.0
         if tn[i, c] >= 2:
-            fd = _table(vd, tv[i, c], tf[i, c], tn[i, c])
+            fd = _table(vd, tv, tf, i, c, tn[i, c])
         fb = 0.0
         delta = -r * x - bgap[i, c]
         if delta > 0.0:

@@ -212,8 +212,8 @@ def _table(v: float, tv: FloatArray, tf: FloatArray, i: int, c: int, count: int)
             lo = mid
         else:
             hi = mid
-    slope = (tf[i, c, hi] - tf[i, c, lo]) / (tv[i, c, hi] - tv[i, c, lo])
-    return float(tf[i, c, lo] + slope * (v - tv[i, c, lo]))
+    rise = (tf[i, c, hi] - tf[i, c, lo]) * (v - tv[i, c, lo])
+    return float(tf[i, c, lo] + rise / (tv[i, c, hi] - tv[i, c, lo]))
 
 
 Params = tuple[

@@ -212,12 +212,6 @@ def table_force(
     )
 
 
-def largest_slope_n_s_per_m(damper: Damper) -> float:
-    """The steepest segment of a damper curve, dF/dv [N·s/m] (for the step-size bound)."""
-    v, f = (np.asarray(a, np.float64) for a in damper.table())
-    return float(np.max(np.diff(f) / np.diff(v)))
-
-
 def stop_rate_bound_n_per_m(stop: BumpStop | ReboundStop | None, reach_m: float = 0.05) -> float:
     """A stop's largest rate over ``reach_m`` of deflection, k + 3 k₃ δ² [N/m] (0 without)."""
     if stop is None:

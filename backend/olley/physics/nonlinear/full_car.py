@@ -22,22 +22,9 @@ from olley.physics.nonlinear.model import LINEAR_CORNER, full_car_spec
 from olley.physics.roads import Road, road_elevation_m
 from olley.physics.simulation import FullCarSimulation
 from olley.physics.simulation.engine import sample_count
-from olley.physics.simulation.full_car_simulation import body_points
+from olley.physics.simulation.full_car_simulation import body_points, corner_roads
 
 FloatArray = NDArray[np.float64]
-
-
-def _corner_roads(
-    road: Road, right_road: Road | None, tracks: Tracks
-) -> tuple[Road | None, Road | None]:
-    """The roads under the left and the right wheels (None: flat)."""
-    if right_road is not None:
-        if tracks != "both":
-            raise ValueError('a right_road goes with tracks "both" (road left, right_road right)')
-        return road, right_road
-    if tracks not in ("both", "left", "right"):
-        raise ValueError('tracks must be "both", "left" or "right"')
-    return (road if tracks != "right" else None), (road if tracks != "left" else None)
 
 
 def simulate_full_car_nonlinear(
@@ -78,10 +65,8 @@ def simulate_full_car_nonlinear(
     positive("duration_s", duration_s)
     positive("time_step_s", time_step_s)
     samples = sample_count(duration_s, time_step_s)
-    left, right = _corner_roads(road, right_road, tracks)
-    roads = [left, right, left, right]
+    roads, offsets = corner_roads(road, right_road, tracks, car.wheelbase_m)
     length = car.wheelbase_m
-    offsets = [0.0, 0.0, -length, -length]
     spec = full_car_spec(car, front or LINEAR_CORNER, rear or LINEAR_CORNER)
     mats = full_car_matrices(car)
     z0 = np.array(

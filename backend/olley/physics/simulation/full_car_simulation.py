@@ -95,6 +95,21 @@ def _track_roads(
     return np.eye(4), [road, right_road, road, right_road], [0.0, 0.0, -length, -length]
 
 
+def corner_roads(
+    road: Road, right_road: Road | None, tracks: Tracks, wheelbase_m: float
+) -> tuple[list[Road | None], list[float]]:
+    """Each corner's road (None: flat) and its offset behind the front wheels, in
+    :data:`FULL_CAR_CORNERS` order: :func:`_track_roads` read corner by corner."""
+    combo, roads, offsets = _track_roads(road, right_road, tracks, wheelbase_m)
+    per_corner: list[Road | None] = []
+    behind: list[float] = []
+    for c, row in enumerate(combo):
+        k = int(np.argmax(row))
+        per_corner.append(roads[k] if row[k] else None)
+        behind.append(offsets[k] if row[k] else (0.0 if c < 2 else -wheelbase_m))
+    return per_corner, behind
+
+
 def body_points(car: FullCar, seat_m: tuple[float, float] | None) -> FloatArray:
     """(x, y) of the body points whose acceleration is simulated: the CG, the middle of the
     front and of the rear axle, the four corners (:data:`FULL_CAR_CORNERS`), then the seat."""

@@ -365,54 +365,31 @@ def _run(
         acc = np.zeros(n)
         corner = np.zeros((nc, 5))
         tire = np.zeros(nt)
-        k1q, k1v = np.zeros(n), np.zeros(n)
-        k2q, k2v = np.zeros(n), np.zeros(n)
-        k3q, k3v = np.zeros(n), np.zeros(n)
-        k4q, k4v = np.zeros(n), np.zeros(n)
-        ke = np.zeros((4, nc))
+        kq, kv, ke = np.zeros((4, n)), np.zeros((4, n)), np.zeros((4, nc))
         qs, vs = np.zeros(n), np.zeros(n)
+        half = 0.5 * h
         _forces(i, q, qd, road_z, road_zd, ri, 0, p, acc, corner, tire)
         _record(i, 0, True, q, qd, acc, corner, tire, e, out, w, skip)
         for k in range(steps):
             for s in range(sub):
-                j = 2 * (k * sub + s)  # road samples every h/2
-                # stage 1
-                _forces(i, q, qd, road_z, road_zd, ri, j, p, acc, corner, tire)
+                j = 2 * (k * sub + s)  # road samples every h/2: stages at j, j+1, j+1, j+2
+                qs[:] = q
+                vs[:] = qd
+                for st in range(4):
+                    _forces(i, qs, vs, road_z, road_zd, ri, j + (st + 1) // 2, p, acc, corner, tire)
+                    for m in range(n):
+                        kq[st, m] = vs[m]
+                        kv[st, m] = acc[m]
+                    for c in range(nc):
+                        ke[st, c] = corner[c, 0] * corner[c, 1]
+                    if st < 3:  # the next stage's state: half a step, half a step, a step
+                        f = half if st < 2 else h
+                        for m in range(n):
+                            qs[m] = q[m] + f * kq[st, m]
+                            vs[m] = qd[m] + f * kv[st, m]
                 for m in range(n):
-                    k1q[m] = qd[m]
-                    k1v[m] = acc[m]
-                    qs[m] = q[m] + 0.5 * h * k1q[m]
-                    vs[m] = qd[m] + 0.5 * h * k1v[m]
-                for c in range(nc):
-                    ke[0, c] = corner[c, 0] * corner[c, 1]
-                # stage 2
-                _forces(i, qs, vs, road_z, road_zd, ri, j + 1, p, acc, corner, tire)
-                for m in range(n):
-                    k2q[m] = vs[m]
-                    k2v[m] = acc[m]
-                    qs[m] = q[m] + 0.5 * h * k2q[m]
-                    vs[m] = qd[m] + 0.5 * h * k2v[m]
-                for c in range(nc):
-                    ke[1, c] = corner[c, 0] * corner[c, 1]
-                # stage 3
-                _forces(i, qs, vs, road_z, road_zd, ri, j + 1, p, acc, corner, tire)
-                for m in range(n):
-                    k3q[m] = vs[m]
-                    k3v[m] = acc[m]
-                    qs[m] = q[m] + h * k3q[m]
-                    vs[m] = qd[m] + h * k3v[m]
-                for c in range(nc):
-                    ke[2, c] = corner[c, 0] * corner[c, 1]
-                # stage 4
-                _forces(i, qs, vs, road_z, road_zd, ri, j + 2, p, acc, corner, tire)
-                for m in range(n):
-                    k4q[m] = vs[m]
-                    k4v[m] = acc[m]
-                for c in range(nc):
-                    ke[3, c] = corner[c, 0] * corner[c, 1]
-                for m in range(n):
-                    q[m] += h / 6.0 * (k1q[m] + 2.0 * k2q[m] + 2.0 * k3q[m] + k4q[m])
-                    qd[m] += h / 6.0 * (k1v[m] + 2.0 * k2v[m] + 2.0 * k3v[m] + k4v[m])
+                    q[m] += h / 6.0 * (kq[0, m] + 2.0 * kq[1, m] + 2.0 * kq[2, m] + kq[3, m])
+                    qd[m] += h / 6.0 * (kv[0, m] + 2.0 * kv[1, m] + 2.0 * kv[2, m] + kv[3, m])
                 for c in range(nc):
                     e[c] += h / 6.0 * (ke[0, c] + 2.0 * ke[1, c] + 2.0 * ke[2, c] + ke[3, c])
             j = 2 * (k + 1) * sub
